@@ -1,0 +1,70 @@
+cmake_minimum_required(VERSION 3.22)
+project(unpile VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+add_compile_options(-Wall -Wextra -Wpedantic)
+
+option(UNPILE_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(UNPILE_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Qhull REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CLP REQUIRED IMPORTED_TARGET clp)
+# Bullet's double-precision build, used as an independent reference in tests and benchmarks.
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
+find_package(Threads REQUIRED)
+
+# One target per module (core <- geometry <- scene <- {io, refine}).
+function(unpile_module name)
+  cmake_parse_arguments(M "" "" "SOURCES;PUBLIC;PRIVATE" ${ARGN})
+  add_library(unpile_${name} ${M_SOURCES})
+  add_library(unpile::${name} ALIAS unpile_${name})
+  target_include_directories(unpile_${name} PUBLIC ${PROJECT_SOURCE_DIR}/include PRIVATE ${PROJECT_SOURCE_DIR}/src)
+  target_link_libraries(unpile_${name} PUBLIC ${M_PUBLIC} PRIVATE ${M_PRIVATE})
+endfunction()
+
+add_library(unpile_core INTERFACE)
+add_library(unpile::core ALIAS unpile_core)
+target_include_directories(unpile_core INTERFACE ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(unpile_core INTERFACE Eigen3::Eigen)
+
+unpile_module(geometry
+  SOURCES src/geometry/polyhedron.cpp src/geometry/shape.cpp src/geometry/sat.cpp src/geometry/broadphase.cpp
+  PUBLIC unpile::core
+  PRIVATE Qhull::qhull_r)
+
+unpile_module(scene
+  SOURCES src/scene/scene.cpp src/scene/container.cpp src/scene/overlaps.cpp
+  PUBLIC unpile::geometry)
+
+unpile_module(io
+  SOURCES src/io/scene_reader.cpp src/io/scene_writer.cpp src/io/json_fields.cpp
+  PUBLIC unpile::scene nlohmann_json::nlohmann_json)
+
+unpile_module(refine
+  SOURCES src/refine/refine.cpp src/refine/search_state.cpp src/refine/astar.cpp src/refine/dls.cpp
+          src/refine/slp.cpp src/refine/perturb.cpp src/refine/pose_error.cpp
+  PUBLIC unpile::scene
+  PRIVATE PkgConfig::CLP)
+
+add_library(unpile INTERFACE)
+target_link_libraries(unpile INTERFACE unpile::geometry unpile::scene unpile::io unpile::refine)
+
+add_subdirectory(apps/unpile)
+
+if(UNPILE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(UNPILE_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,84 @@
+#pragma once
+// A convex polyhedron in its own (object) frame: vertices, faces with outward
+// normals, edges, the distinct edge directions and face axes that the separating
+// axis test needs (thesis §4.1.1), and mass properties. Built once per shape and
+// posed cheaply with an Isometry3; nothing here is ever re-computed per pose.
+#include <unpile/core/types.hpp>
+
+#include <array>
+#include <limits>
+#include <optional>
+#include <utility>
+#include <vector>
+
+namespace unpile {
+
+struct Face {
+  Vec3 normal;               // outward unit normal
+  double offset = 0.0;       // normal . x = offset on the face plane
+  std::vector<int> vertices; // counter-clockwise seen from outside
+};
+
+struct Aabb {
+  Vec3 min = Vec3::Constant(std::numeric_limits<double>::infinity());
+  Vec3 max = Vec3::Constant(-std::numeric_limits<double>::infinity());
+  void extend(const Vec3& p) { min = min.cwiseMin(p); max = max.cwiseMax(p); }
+  void extend(const Aabb& b) { min = min.cwiseMin(b.min); max = max.cwiseMax(b.max); }
+  bool overlaps(const Aabb& b, double margin = 0.0) const {
+    return (min.array() <= b.max.array() + margin).all() && (b.min.array() <= max.array() + margin).all();
+  }
+};
+
+class ConvexPolyhedron {
+ public:
+  // Convex hull of the points (qhull); coplanar facets are merged into polygons.
+  // Throws std::invalid_argument when the points span no volume.
+  static ConvexPolyhedron hull(const Vec3List& points);
+  // size = full extents, centred on the origin.
+  static ConvexPolyhedron box(const Vec3& size);
+  // Axis along local z, centred on the origin; vertices at angles 2*pi*k/segments.
+  static ConvexPolyhedron cylinder(double radius, double height, int segments);
+  // Two frustums joined at mid height: end radius `radius`, widest `radius_mid`.
+  static ConvexPolyhedron barrel(double radius, double radius_mid, double height, int segments);
+
+  const Vec3List& vertices() const { return vertices_; }
+  const std::vector<Face>& faces() const { return faces_; }
+  const std::vector<std::pair<int, int>>& edges() const { return edges_; }
+  const std::vector<std::vector<int>>& neighbours() const { return neighbours_; }
+  // Unit directions, one per class of parallel/antiparallel edges (a box has 3).
+  const Vec3List& edgeDirections() const { return edge_directions_; }
+  // Unit face normals, one per class of parallel/antiparallel faces (a box has 3).
+  const Vec3List& faceAxes() const { return face_axes_; }
+  const Vec3& centroid() const { return centroid_; }
+  double volume() const { return volume_; }
+  const Aabb& localAabb() const { return aabb_; }
+  // Half extents when this is an axis-aligned box centred on the origin
+  // (enables the 15-axis box-box fast path of the separating axis test).
+  const std::optional<Vec3>& boxHalfExtents() const { return box_half_extents_; }
+
+  // Index of a vertex maximising direction . v. Hill-climbs the vertex graph from
+  // `hint` (exact on a convex polytope: a vertex with no better neighbour is a
+  // global maximum); small hulls are scanned directly.
+  int support(const Vec3& direction, int hint = 0) const;
+  // World-frame AABB of the polyhedron posed at X_WP.
+  Aabb aabb(const Isometry3& X_WP) const;
+
+ private:
+  void finish();  // derives edges, adjacency, axes and mass properties from faces
+
+  Vec3List vertices_;
+  std::vector<Face> faces_;
+  std::vector<std::pair<int, int>> edges_;
+  std::vector<std::vector<int>> neighbours_;
+  Vec3List edge_directions_;
+  Vec3List face_axes_;
+  Vec3 centroid_ = Vec3::Zero();
+  double volume_ = 0.0;
+  Aabb aabb_;
+  std::optional<Vec3> box_half_extents_;
+};
+
+// Appends `axis` to `axes` unless an (anti)parallel one is already there.
+void addDistinctAxis(Vec3List& axes, const Vec3& axis);
+
+}  // namespace unpile

@@ -1,0 +1,39 @@
+#pragma once
+// Reading and writing scene files (CONTRACT.md, "Scene file").
+//
+// A scene is read into unpile's internal z-up frame: a scene with another "up"
+// is rotated so that its up becomes +z, which makes y-up and z-up scenes give
+// the same answers by construction. Writing rotates back and changes only the
+// poses that moved, so unknown fields and the author's notation survive.
+#include <unpile/scene/scene.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+#include <vector>
+
+namespace unpile {
+
+struct SceneDocument {
+  std::string name;                // file name as given ("-" for stdin), used in errors
+  nlohmann::json json;             // the file as read
+  Scene scene;                     // internal z-up frame, container objects appended
+  Quat q_IS = Quat::Identity();    // rotation from the file's frame S to the internal frame I
+  std::vector<int> object_of_entry;  // scene index of json["objects"][k]
+};
+
+// Throws InputError naming file, object and field on any bad input.
+SceneDocument readScene(const std::string& path);
+SceneDocument parseScene(const nlohmann::json& json, const std::string& name);
+
+// The document's JSON with the poses of `scene` (same objects, possibly moved).
+nlohmann::json sceneJson(const SceneDocument& doc, const Scene& scene);
+
+// Poses in the file's frame, for reports.
+Vec3 toFileFrame(const SceneDocument& doc, const Vec3& v_I);
+
+// Writes JSON to `path` ("-" or empty: stdout). A file is written whole or not at
+// all: the text goes to a temporary file beside it that is then renamed.
+void writeJson(const nlohmann::json& json, const std::string& path);
+
+}  // namespace unpile

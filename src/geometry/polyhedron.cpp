@@ -1,0 +1,208 @@
+#include <unpile/geometry/polyhedron.hpp>
+#include <unpile/geometry/tolerances.hpp>
+
+extern "C" {
+#include <libqhull_r/qhull_ra.h>
+}
+
+#include <cstdio>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numbers>
+#include <stdexcept>
+
+namespace unpile {
+
+void addDistinctAxis(Vec3List& axes, const Vec3& axis) {
+  for (const Vec3& a : axes)
+    if (a.cross(axis).norm() < kParallelAxisSine) return;
+  axes.push_back(axis);
+}
+
+namespace {
+
+// The facets of the convex hull as lists of input point indices (qhull's
+// reentrant C API; its default options merge coplanar facets, so a box comes
+// out as 6 quads). Empty when the points span no volume.
+struct HullFacet {
+  Vec3 normal;               // outward, as qhull computed it
+  std::vector<int> points;   // input point indices, unordered
+};
+
+std::vector<HullFacet> hullFacets(const Vec3List& points) {
+  std::vector<double> coords;
+  coords.reserve(points.size() * 3);
+  for (const Vec3& p : points) coords.insert(coords.end(), {p.x(), p.y(), p.z()});
+
+  std::vector<HullFacet> facets;
+  qhT qh_storage;
+  qhT* qh = &qh_storage;
+  FILE* quiet = std::fopen("/dev/null", "w");  // qhull reports its own errors to this stream
+  qh_zero(qh, quiet);
+  char options[] = "qhull";
+  const int status = qh_new_qhull(qh, 3, static_cast<int>(points.size()), coords.data(), False, options, nullptr, quiet);
+  if (status == 0) {
+    facetT* facet;
+    vertexT *vertex, **vertexp;
+    FORALLfacets {
+      HullFacet& f = facets.emplace_back();
+      f.normal = Vec3(facet->normal[0], facet->normal[1], facet->normal[2]);
+      FOREACHvertex_(facet->vertices) f.points.push_back(qh_pointid(qh, vertex->point));
+    }
+  }
+  qh_freeqhull(qh, !qh_ALL);
+  int curlong = 0, totlong = 0;
+  qh_memfreeshort(qh, &curlong, &totlong);
+  if (quiet) std::fclose(quiet);
+  return facets;
+}
+
+}  // namespace
+
+ConvexPolyhedron ConvexPolyhedron::hull(const Vec3List& points) {
+  if (points.size() < 4) throw std::invalid_argument("fewer than 4 vertices");
+  const std::vector<HullFacet> facets = hullFacets(points);
+  if (facets.empty()) throw std::invalid_argument("vertices are coplanar or degenerate (no volume)");
+
+  ConvexPolyhedron poly;
+  std::map<int, int> new_index;  // input point index -> our vertex index
+  for (const HullFacet& facet : facets) {
+    Face face;
+    face.normal = facet.normal;
+    Vec3 centre = Vec3::Zero();
+    for (const int id : facet.points) {
+      auto [it, inserted] = new_index.try_emplace(id, static_cast<int>(poly.vertices_.size()));
+      if (inserted) poly.vertices_.push_back(points[id]);
+      face.vertices.push_back(it->second);
+      centre += points[id];
+    }
+    centre /= static_cast<double>(face.vertices.size());
+    // Order the polygon counter-clockwise about the outward normal.
+    const Vec3 u = (poly.vertices_[face.vertices[0]] - centre).normalized();
+    const Vec3 w = face.normal.cross(u);
+    std::sort(face.vertices.begin(), face.vertices.end(), [&](int a, int b) {
+      const Vec3 da = poly.vertices_[a] - centre, db = poly.vertices_[b] - centre;
+      return std::atan2(da.dot(w), da.dot(u)) < std::atan2(db.dot(w), db.dot(u));
+    });
+    // Newell's normal of the ordered polygon: exact for a planar face, unlike
+    // the hyperplane qhull averaged while merging coplanar facets.
+    Vec3 newell = Vec3::Zero();
+    for (size_t i = 0; i < face.vertices.size(); ++i)
+      newell += poly.vertices_[face.vertices[i]].cross(poly.vertices_[face.vertices[(i + 1) % face.vertices.size()]]);
+    face.normal = newell.normalized();
+    face.offset = -std::numeric_limits<double>::infinity();
+    for (int v : face.vertices) face.offset = std::max(face.offset, face.normal.dot(poly.vertices_[v]));
+    poly.faces_.push_back(std::move(face));
+  }
+  poly.finish();
+  if (poly.volume_ <= 0.0) throw std::invalid_argument("vertices span no volume");
+  return poly;
+}
+
+ConvexPolyhedron ConvexPolyhedron::box(const Vec3& size) {
+  const Vec3 h = 0.5 * size;
+  Vec3List corners;
+  for (int i = 0; i < 8; ++i)
+    corners.emplace_back((i & 1) ? h.x() : -h.x(), (i & 2) ? h.y() : -h.y(), (i & 4) ? h.z() : -h.z());
+  ConvexPolyhedron poly = hull(corners);
+  poly.box_half_extents_ = h;
+  return poly;
+}
+
+namespace {
+Vec3List ring(double radius, double z, int segments) {
+  Vec3List points;
+  for (int k = 0; k < segments; ++k) {
+    const double angle = 2.0 * std::numbers::pi * k / segments;
+    points.emplace_back(radius * std::cos(angle), radius * std::sin(angle), z);
+  }
+  return points;
+}
+}  // namespace
+
+ConvexPolyhedron ConvexPolyhedron::cylinder(double radius, double height, int segments) {
+  Vec3List points = ring(radius, -0.5 * height, segments);
+  const Vec3List top = ring(radius, 0.5 * height, segments);
+  points.insert(points.end(), top.begin(), top.end());
+  return hull(points);
+}
+
+ConvexPolyhedron ConvexPolyhedron::barrel(double radius, double radius_mid, double height, int segments) {
+  Vec3List points = ring(radius, -0.5 * height, segments);
+  for (const Vec3List& r : {ring(radius_mid, 0.0, segments), ring(radius, 0.5 * height, segments)})
+    points.insert(points.end(), r.begin(), r.end());
+  return hull(points);
+}
+
+void ConvexPolyhedron::finish() {
+  std::map<std::pair<int, int>, int> seen;
+  neighbours_.assign(vertices_.size(), {});
+  for (const Face& f : faces_) {
+    addDistinctAxis(face_axes_, f.normal);
+    for (size_t i = 0; i < f.vertices.size(); ++i) {
+      int a = f.vertices[i], b = f.vertices[(i + 1) % f.vertices.size()];
+      if (a > b) std::swap(a, b);
+      if (!seen.emplace(std::make_pair(a, b), 0).second) continue;
+      edges_.emplace_back(a, b);
+      neighbours_[a].push_back(b);
+      neighbours_[b].push_back(a);
+      addDistinctAxis(edge_directions_, (vertices_[b] - vertices_[a]).normalized());
+    }
+  }
+  // Volume and centroid from a fan of tetrahedra about an interior point.
+  Vec3 origin = Vec3::Zero();
+  for (const Vec3& v : vertices_) origin += v;
+  origin /= static_cast<double>(vertices_.size());
+  Vec3 moment = Vec3::Zero();
+  for (const Face& f : faces_) {
+    const Vec3& p0 = vertices_[f.vertices[0]];
+    for (size_t i = 1; i + 1 < f.vertices.size(); ++i) {
+      const Vec3& p1 = vertices_[f.vertices[i]];
+      const Vec3& p2 = vertices_[f.vertices[i + 1]];
+      const double v = (p0 - origin).dot((p1 - origin).cross(p2 - origin)) / 6.0;
+      volume_ += v;
+      moment += v * (origin + p0 + p1 + p2) / 4.0;
+    }
+  }
+  centroid_ = volume_ > 0.0 ? Vec3(moment / volume_) : origin;
+  for (const Vec3& v : vertices_) aabb_.extend(v);
+}
+
+int ConvexPolyhedron::support(const Vec3& direction, int hint) const {
+  const int n = static_cast<int>(vertices_.size());
+  if (n <= kSupportScanLimit) {
+    int best = 0;
+    double best_value = direction.dot(vertices_[0]);
+    for (int i = 1; i < n; ++i) {
+      const double value = direction.dot(vertices_[i]);
+      if (value > best_value) { best_value = value; best = i; }
+    }
+    return best;
+  }
+  int current = hint;
+  double current_value = direction.dot(vertices_[current]);
+  for (bool improved = true; improved;) {
+    improved = false;
+    for (int next : neighbours_[current]) {
+      const double value = direction.dot(vertices_[next]);
+      if (value > current_value) { current = next; current_value = value; improved = true; }
+    }
+  }
+  return current;
+}
+
+Aabb ConvexPolyhedron::aabb(const Isometry3& X_WP) const {
+  // Exact for the posed hull: the support along each world axis.
+  const Mat3& R = X_WP.linear();
+  Aabb box;
+  for (int axis = 0; axis < 3; ++axis) {
+    const Vec3 d = R.row(axis).transpose();
+    box.max[axis] = d.dot(vertices_[support(d)]) + X_WP.translation()[axis];
+    box.min[axis] = d.dot(vertices_[support(-d)]) + X_WP.translation()[axis];
+  }
+  return box;
+}
+
+}  // namespace unpile

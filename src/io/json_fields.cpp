@@ -1,0 +1,67 @@
+#include "json_fields.hpp"
+
+#include <cmath>
+
+namespace unpile::io {
+
+void FieldContext::fail(const std::string& field, const std::string& problem) const {
+  throw InputError(file_, object_, path(field), problem);
+}
+
+const nlohmann::json& FieldContext::required(const nlohmann::json& parent, const std::string& field) const {
+  const nlohmann::json* value = optional(parent, field);
+  if (!value) fail(field, "missing");
+  return *value;
+}
+
+const nlohmann::json* FieldContext::optional(const nlohmann::json& parent, const std::string& field) const {
+  auto it = parent.find(field);
+  return it == parent.end() ? nullptr : &*it;
+}
+
+double FieldContext::number(const nlohmann::json& value, const std::string& field) const {
+  if (!value.is_number()) fail(field, "expected a number, got " + std::string(value.type_name()));
+  const double x = value.get<double>();
+  if (!std::isfinite(x)) fail(field, "not a finite number");
+  return x;
+}
+
+double FieldContext::positive(const nlohmann::json& value, const std::string& field) const {
+  const double x = number(value, field);
+  if (x <= 0.0) fail(field, "must be positive, got " + value.dump());
+  return x;
+}
+
+int FieldContext::integer(const nlohmann::json& value, const std::string& field) const {
+  if (!value.is_number_integer()) fail(field, "expected an integer, got " + value.dump());
+  return value.get<int>();
+}
+
+bool FieldContext::boolean(const nlohmann::json& value, const std::string& field) const {
+  if (!value.is_boolean()) fail(field, "expected true or false, got " + std::string(value.type_name()));
+  return value.get<bool>();
+}
+
+std::string FieldContext::string(const nlohmann::json& value, const std::string& field) const {
+  if (!value.is_string()) fail(field, "expected a string, got " + std::string(value.type_name()));
+  return value.get<std::string>();
+}
+
+Vec3 FieldContext::vec3(const nlohmann::json& value, const std::string& field) const {
+  if (!value.is_array() || value.size() != 3) fail(field, "expected an array of 3 numbers");
+  Vec3 v;
+  for (int i = 0; i < 3; ++i) v[i] = number(value[i], field + "[" + std::to_string(i) + "]");
+  return v;
+}
+
+const nlohmann::json& FieldContext::object(const nlohmann::json& value, const std::string& field) const {
+  if (!value.is_object()) fail(field, "expected an object, got " + std::string(value.type_name()));
+  return value;
+}
+
+const nlohmann::json& FieldContext::array(const nlohmann::json& value, const std::string& field) const {
+  if (!value.is_array()) fail(field, "expected an array, got " + std::string(value.type_name()));
+  return value;
+}
+
+}  // namespace unpile::io

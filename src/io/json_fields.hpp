@@ -1,0 +1,39 @@
+#pragma once
+// Typed access to JSON fields that turns every bad value into an InputError
+// naming the file, the object and the field's path.
+#include <unpile/core/error.hpp>
+#include <unpile/core/types.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <optional>
+#include <string>
+
+namespace unpile::io {
+
+class FieldContext {
+ public:
+  FieldContext(std::string file, std::string object, std::string prefix = "")
+      : file_(std::move(file)), object_(std::move(object)), prefix_(std::move(prefix)) {}
+
+  FieldContext nested(const std::string& field) const { return {file_, object_, path(field)}; }
+  std::string path(const std::string& field) const { return prefix_.empty() ? field : prefix_ + "." + field; }
+  [[noreturn]] void fail(const std::string& field, const std::string& problem) const;
+
+  const nlohmann::json& required(const nlohmann::json& parent, const std::string& field) const;
+  const nlohmann::json* optional(const nlohmann::json& parent, const std::string& field) const;
+
+  double number(const nlohmann::json& value, const std::string& field) const;
+  double positive(const nlohmann::json& value, const std::string& field) const;
+  int integer(const nlohmann::json& value, const std::string& field) const;
+  bool boolean(const nlohmann::json& value, const std::string& field) const;
+  std::string string(const nlohmann::json& value, const std::string& field) const;
+  Vec3 vec3(const nlohmann::json& value, const std::string& field) const;
+  const nlohmann::json& object(const nlohmann::json& value, const std::string& field) const;
+  const nlohmann::json& array(const nlohmann::json& value, const std::string& field) const;
+
+ private:
+  std::string file_, object_, prefix_;
+};
+
+}  // namespace unpile::io

@@ -1,0 +1,215 @@
+#include <unpile/io/scene_io.hpp>
+#include <unpile/scene/container.hpp>
+
+#include "json_fields.hpp"
+
+#include <fstream>
+#include <iostream>
+#include <iterator>
+#include <set>
+#include <sstream>
+
+namespace unpile {
+namespace {
+
+using io::FieldContext;
+using nlohmann::json;
+
+constexpr int kDefaultSegments = 36;
+
+struct Defaults {
+  double mass_min = 1.0, mass_max = 50.0;
+  double friction = 0.5;
+};
+
+void readMass(const FieldContext& ctx, const json& value, double& min, double& max) {
+  if (value.is_array()) {
+    if (value.size() != 2) ctx.fail("mass", "expected a number or [min, max]");
+    min = ctx.positive(value[0], "mass[0]");
+    max = ctx.positive(value[1], "mass[1]");
+    if (min > max) ctx.fail("mass", "min " + value[0].dump() + " exceeds max " + value[1].dump());
+  } else {
+    min = max = ctx.positive(value, "mass");
+  }
+}
+
+double readFriction(const FieldContext& ctx, const json& value) {
+  const double mu = ctx.number(value, "friction");
+  if (mu < 0.0) ctx.fail("friction", "must not be negative");
+  return mu;
+}
+
+int readSegments(const FieldContext& ctx, const json& shape) {
+  const json* s = ctx.optional(shape, "segments");
+  if (!s) return kDefaultSegments;
+  const int segments = ctx.integer(*s, "segments");
+  if (segments < 3 || segments > 4096) ctx.fail("segments", "must be between 3 and 4096");
+  return segments;
+}
+
+// Pose fields: position, and orientation [x, y, z, w] or rpy (fixed-axis roll, pitch, yaw).
+Isometry3 readPose(const FieldContext& ctx, const json& pose) {
+  ctx.object(pose, "");
+  Isometry3 X = Isometry3::Identity();
+  X.translation() = ctx.vec3(ctx.required(pose, "position"), "position");
+  const json* q = ctx.optional(pose, "orientation");
+  const json* rpy = ctx.optional(pose, "rpy");
+  if (q && rpy) ctx.fail("orientation", "give either orientation or rpy, not both");
+  if (q) {
+    if (!q->is_array() || q->size() != 4) ctx.fail("orientation", "expected [x, y, z, w]");
+    Quat quat(ctx.number((*q)[3], "orientation[3]"), ctx.number((*q)[0], "orientation[0]"),
+              ctx.number((*q)[1], "orientation[1]"), ctx.number((*q)[2], "orientation[2]"));
+    if (quat.norm() < 1e-12) ctx.fail("orientation", "quaternion has zero length");
+    X.linear() = quat.normalized().toRotationMatrix();
+  } else if (rpy) {
+    const Vec3 a = ctx.vec3(*rpy, "rpy");
+    X.linear() = (Eigen::AngleAxisd(a.z(), Vec3::UnitZ()) * Eigen::AngleAxisd(a.y(), Vec3::UnitY()) *
+                  Eigen::AngleAxisd(a.x(), Vec3::UnitX()))
+                     .toRotationMatrix();
+  }
+  return X;
+}
+
+ConvexPolyhedron readConvexPart(const FieldContext& ctx, const json& shape, const std::string& type) {
+  try {
+    if (type == "box") {
+      const Vec3 size = ctx.vec3(ctx.required(shape, "size"), "size");
+      if ((size.array() <= 0.0).any()) ctx.fail("size", "extents must be positive");
+      return ConvexPolyhedron::box(size);
+    }
+    if (type == "cylinder") {
+      const double r = ctx.positive(ctx.required(shape, "radius"), "radius");
+      const double h = ctx.positive(ctx.required(shape, "height"), "height");
+      return ConvexPolyhedron::cylinder(r, h, readSegments(ctx, shape));
+    }
+    if (type == "barrel") {
+      const double r = ctx.positive(ctx.required(shape, "radius"), "radius");
+      const double r_mid = ctx.positive(ctx.required(shape, "radius_mid"), "radius_mid");
+      const double h = ctx.positive(ctx.required(shape, "height"), "height");
+      if (r_mid < r) ctx.fail("radius_mid", "must be at least radius (the barrel is widest at mid height)");
+      return ConvexPolyhedron::barrel(r, r_mid, h, readSegments(ctx, shape));
+    }
+    if (type == "convex") {
+      const json& list = ctx.array(ctx.required(shape, "vertices"), "vertices");
+      Vec3List points;
+      for (size_t i = 0; i < list.size(); ++i) points.push_back(ctx.vec3(list[i], "vertices[" + std::to_string(i) + "]"));
+      if (points.size() < 4) ctx.fail("vertices", "fewer than 4 vertices");
+      return ConvexPolyhedron::hull(points);
+    }
+  } catch (const std::invalid_argument& e) {
+    ctx.fail(type == "convex" ? "vertices" : "type", e.what());
+  }
+  ctx.fail("type", "unknown shape type '" + type + "' (box, cylinder, barrel, convex, compound)");
+}
+
+Shape readShape(const FieldContext& ctx, const json& shape) {
+  ctx.object(shape, "");
+  const std::string type = ctx.string(ctx.required(shape, "type"), "type");
+  if (type != "compound") return Shape(readConvexPart(ctx, shape, type));
+  const json& parts = ctx.array(ctx.required(shape, "parts"), "parts");
+  if (parts.empty()) ctx.fail("parts", "a compound needs at least one part");
+  std::vector<ShapePart> result;
+  for (size_t i = 0; i < parts.size(); ++i) {
+    const FieldContext part_ctx = ctx.nested("parts[" + std::to_string(i) + "]");
+    part_ctx.object(parts[i], "");
+    const std::string part_type = part_ctx.string(part_ctx.required(parts[i], "type"), "type");
+    if (part_type == "compound") part_ctx.fail("type", "compound parts must be convex shapes");
+    ShapePart part{readConvexPart(part_ctx, parts[i], part_type)};
+    if (const json* pose = part_ctx.optional(parts[i], "pose")) part.X_OP = readPose(part_ctx.nested("pose"), *pose);
+    result.push_back(std::move(part));
+  }
+  return Shape(std::move(result));
+}
+
+SceneObject readObject(const std::string& file, const json& entry, size_t index, const Defaults& defaults,
+                       const Isometry3& X_IS) {
+  const FieldContext root(file, "");
+  const std::string where = "objects[" + std::to_string(index) + "]";
+  root.object(entry, where);
+  SceneObject o;
+  o.id = root.string(root.nested(where).required(entry, "id"), where + ".id");
+  if (o.id.empty()) root.fail(where + ".id", "id must not be empty");
+  const FieldContext ctx(file, o.id);
+  o.shape = readShape(ctx.nested("shape"), ctx.required(entry, "shape"));
+  o.X_WO = X_IS * readPose(ctx.nested("pose"), ctx.required(entry, "pose"));
+  if (const json* s = ctx.optional(entry, "static")) o.is_static = ctx.boolean(*s, "static");
+  o.mass_min = defaults.mass_min;
+  o.mass_max = defaults.mass_max;
+  if (const json* m = ctx.optional(entry, "mass")) readMass(ctx, *m, o.mass_min, o.mass_max);
+  o.friction = defaults.friction;
+  if (const json* f = ctx.optional(entry, "friction")) o.friction = readFriction(ctx, *f);
+  return o;
+}
+
+json parseText(const std::string& text, const std::string& name) {
+  try {
+    return json::parse(text);
+  } catch (const json::parse_error& e) {
+    throw InputError(name, "", "", std::string("unreadable JSON: ") + e.what());
+  }
+}
+
+}  // namespace
+
+SceneDocument parseScene(const json& input, const std::string& name) {
+  const FieldContext ctx(name, "");
+  SceneDocument doc;
+  doc.name = name;
+  doc.json = input;
+  ctx.object(input, "(top level)");
+
+  if (const json* up = ctx.optional(input, "up")) {
+    const Vec3 u = ctx.vec3(*up, "up");
+    if (u.norm() < 1e-12) ctx.fail("up", "must not be the zero vector");
+    doc.q_IS = Quat::FromTwoVectors(u.normalized(), kUp);
+  }
+  const Isometry3 X_IS(doc.q_IS);
+
+  Defaults defaults;
+  if (const json* d = ctx.optional(input, "defaults")) {
+    const FieldContext dctx = ctx.nested("defaults");
+    ctx.object(*d, "defaults");
+    if (const json* m = dctx.optional(*d, "mass")) readMass(dctx, *m, defaults.mass_min, defaults.mass_max);
+    if (const json* f = dctx.optional(*d, "friction")) defaults.friction = readFriction(dctx, *f);
+  }
+
+  const json& objects = ctx.array(ctx.required(input, "objects"), "objects");
+  std::set<std::string> ids;
+  for (size_t k = 0; k < objects.size(); ++k) {
+    SceneObject o = readObject(name, objects[k], k, defaults, X_IS);
+    if (!ids.insert(o.id).second) throw InputError(name, o.id, "id", "duplicate id");
+    doc.object_of_entry.push_back(static_cast<int>(doc.scene.objects.size()));
+    doc.scene.objects.push_back(std::move(o));
+  }
+
+  if (const json* c = ctx.optional(input, "container")) {
+    const FieldContext cctx = ctx.nested("container");
+    ctx.object(*c, "container");
+    const std::string type = cctx.string(cctx.required(*c, "type"), "type");
+    if (type != "iso20") cctx.fail("type", "unknown container type '" + type + "' (iso20)");
+    Vec3 position = Vec3::Zero();
+    if (const json* p = cctx.optional(*c, "position")) position = cctx.vec3(*p, "position");
+    for (SceneObject& wall : iso20Container(doc.q_IS * position, defaults.friction)) {
+      if (!ids.insert(wall.id).second)
+        throw InputError(name, wall.id, "id", "duplicate id: the iso20 container adds an object of this id");
+      doc.scene.objects.push_back(std::move(wall));
+    }
+  }
+  return doc;
+}
+
+SceneDocument readScene(const std::string& path) {
+  std::string text;
+  if (path == "-") {
+    text.assign(std::istreambuf_iterator<char>(std::cin), {});
+  } else {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw InputError(path, "", "", "cannot open the file");
+    std::ostringstream buffer;
+    buffer << in.rdbuf();
+    text = buffer.str();
+  }
+  return parseScene(parseText(text, path), path);
+}
+
+}  // namespace unpile
