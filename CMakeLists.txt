@@ -43,7 +43,7 @@ unpile_module(geometry
   PRIVATE Qhull::qhull_r)
 
 unpile_module(scene
-  SOURCES src/scene/scene.cpp src/scene/container.cpp src/scene/overlaps.cpp
+  SOURCES src/scene/scene.cpp src/scene/container.cpp src/scene/overlaps.cpp src/scene/stacked_pile.cpp
   PUBLIC unpile::geometry)
 
 unpile_module(io
@@ -52,7 +52,7 @@ unpile_module(io
 
 unpile_module(refine
   SOURCES src/refine/refine.cpp src/refine/search_state.cpp src/refine/astar.cpp src/refine/dls.cpp
-          src/refine/slp.cpp src/refine/perturb.cpp src/refine/pose_error.cpp
+          src/refine/slp.cpp src/refine/perturb.cpp
   PUBLIC unpile::scene
   PRIVATE PkgConfig::CLP)
 
@@ -68,3 +68,6 @@ endif()
 if(UNPILE_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
+
+add_executable(make_stacked_pile tools/make_stacked_pile.cpp)
+target_link_libraries(make_stacked_pile PRIVATE unpile CLI11::CLI11)

@@ -1,1 +1,45 @@
-int main() { return 0; }
+// unpile: which object can a robot take out of a pile without moving the others.
+// Exit status: 0 done, 2 bad input (one line on stderr), 1 any other failure.
+#include "commands.hpp"
+
+#include <unpile/core/error.hpp>
+
+#include <iostream>
+#include <map>
+
+int main(int argc, char** argv) {
+  CLI::App app{"unpile: safe object extraction from piles (Mojtahedzadeh 2016)", "unpile"};
+  app.set_version_flag("--version", std::string("unpile ") + UNPILE_VERSION);
+  app.require_subcommand(1);
+  std::map<CLI::App*, unpile::cli::Action> actions;
+  auto add = [&](const char* name, const char* help, auto registrar) {
+    CLI::App* sub = app.add_subcommand(name, help);
+    actions[sub] = registrar(*sub);
+  };
+  add("validate", "check a scene; list inter-penetrating pairs with their depth", unpile::cli::addValidate);
+  add("refine", "resolve inter-penetrations by the smallest translations", unpile::cli::addRefine);
+  add("perturb", "add Gaussian pose noise to the movable objects", unpile::cli::addPerturb);
+  add("compare", "pose errors IPE, RPE and PER of a refined scene against the truth", unpile::cli::addCompare);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "unpile: " << e.what() << " (see unpile --help)\n";
+    return 2;
+  }
+  try {
+    for (auto& [sub, action] : actions)
+      if (sub->parsed()) return action();
+  } catch (const unpile::InputError& e) {
+    std::cerr << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "unpile: " << e.what() << "\n";
+    return 1;
+  }
+  return 1;
+}

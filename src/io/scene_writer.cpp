@@ -29,6 +29,51 @@ nlohmann::json sceneJson(const SceneDocument& doc, const Scene& scene) {
   return out;
 }
 
+namespace {
+
+nlohmann::json positionJson(const Vec3& p) { return {p.x(), p.y(), p.z()}; }
+
+nlohmann::json poseJson(const Isometry3& X) {
+  const Quat q(X.linear());
+  return {{"position", positionJson(X.translation())}, {"orientation", {q.x(), q.y(), q.z(), q.w()}}};
+}
+
+nlohmann::json convexJson(const ConvexPolyhedron& hull) {
+  if (hull.boxHalfExtents()) return {{"type", "box"}, {"size", positionJson(2.0 * *hull.boxHalfExtents())}};
+  nlohmann::json vertices = nlohmann::json::array();
+  for (const Vec3& v : hull.vertices()) vertices.push_back(positionJson(v));
+  return {{"type", "convex"}, {"vertices", vertices}};
+}
+
+}  // namespace
+
+nlohmann::json newSceneJson(const Scene& scene, bool iso20_container) {
+  nlohmann::json out = {{"up", {0, 0, 1}}, {"objects", nlohmann::json::array()}};
+  if (iso20_container) out["container"] = {{"type", "iso20"}, {"position", {0, 0, 0}}};
+  for (const SceneObject& o : scene.objects) {
+    if (iso20_container && o.from_container) continue;
+    nlohmann::json shape;
+    const auto& parts = o.shape.parts();
+    if (parts.size() == 1 && parts[0].X_OP.matrix().isIdentity()) {
+      shape = convexJson(parts[0].hull);
+    } else {
+      shape = {{"type", "compound"}, {"parts", nlohmann::json::array()}};
+      for (const ShapePart& part : parts) {
+        nlohmann::json p = convexJson(part.hull);
+        p["pose"] = poseJson(part.X_OP);
+        shape["parts"].push_back(p);
+      }
+    }
+    nlohmann::json entry = {{"id", o.id}, {"shape", shape}, {"pose", poseJson(o.X_WO)}};
+    if (o.is_static) entry["static"] = true;
+    if (o.mass_min == o.mass_max) entry["mass"] = o.mass_min;
+    else entry["mass"] = {o.mass_min, o.mass_max};
+    entry["friction"] = o.friction;
+    out["objects"].push_back(entry);
+  }
+  return out;
+}
+
 void writeJson(const nlohmann::json& json, const std::string& path) {
   const std::string text = json.dump(2) + "\n";
   if (path.empty() || path == "-") {

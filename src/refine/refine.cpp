@@ -1,1 +1,59 @@
+#include <unpile/refine/refine.hpp>
+#include <unpile/scene/overlaps.hpp>
 
+#include "searches.hpp"
+
+#include <chrono>
+#include <stdexcept>
+
+namespace unpile {
+
+std::string toString(RefineMethod method) {
+  switch (method) {
+    case RefineMethod::kAStar: return "astar";
+    case RefineMethod::kDls: return "dls";
+    case RefineMethod::kSlp: return "slp";
+  }
+  return "?";
+}
+
+RefineMethod refineMethodFromString(const std::string& name) {
+  for (RefineMethod m : {RefineMethod::kAStar, RefineMethod::kDls, RefineMethod::kSlp})
+    if (toString(m) == name) return m;
+  throw std::invalid_argument("unknown refinement method '" + name + "' (astar, dls, slp)");
+}
+
+Scene applyTranslations(const Scene& scene, const std::vector<Vec3>& translations) {
+  Scene moved = scene;
+  for (size_t i = 0; i < moved.objects.size(); ++i) moved.objects[i].X_WO.pretranslate(translations[i]);
+  return moved;
+}
+
+RefineResult refine(const Scene& scene, const RefineOptions& options) {
+  using Clock = std::chrono::steady_clock;
+  const auto start = Clock::now();
+  refine_detail::SearchOutcome outcome;
+  switch (options.method) {
+    case RefineMethod::kAStar: outcome = refine_detail::aStarSearch(scene, options); break;
+    case RefineMethod::kDls: outcome = refine_detail::depthLimitedSearch(scene, options); break;
+    case RefineMethod::kSlp: outcome = refine_detail::sequentialLinearProgramming(scene, options); break;
+  }
+  RefineResult result;
+  result.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  result.method = options.method;
+  result.nodes = outcome.nodes;
+  result.translations = std::move(outcome.translations);
+  for (size_t i = 0; i < result.translations.size(); ++i) {
+    if (scene.objects[i].is_static && !result.translations[i].isZero())
+      throw std::logic_error("refinement moved static object " + scene.objects[i].id);
+    result.total_translation += result.translations[i].norm();
+  }
+  result.initial_overlaps = static_cast<int>(findOverlaps(scene).size());
+  const std::vector<PairOverlap> left = findOverlaps(scene, result.translations);
+  result.remaining_overlaps = static_cast<int>(left.size());
+  for (const PairOverlap& o : left) result.remaining_depth += o.penetration.depth;
+  result.success = left.empty();
+  return result;
+}
+
+}  // namespace unpile

@@ -29,6 +29,11 @@ SceneDocument parseScene(const nlohmann::json& json, const std::string& name);
 // The document's JSON with the poses of `scene` (same objects, possibly moved).
 nlohmann::json sceneJson(const SceneDocument& doc, const Scene& scene);
 
+// A new z-up scene file for a scene built in code. Objects added by a container
+// preset are written as {"container": {"type": "iso20"}} when `iso20_container`;
+// boxes are written as boxes, every other part as its convex vertices.
+nlohmann::json newSceneJson(const Scene& scene, bool iso20_container);
+
 // Poses in the file's frame, for reports.
 Vec3 toFileFrame(const SceneDocument& doc, const Vec3& v_I);
 

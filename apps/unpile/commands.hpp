@@ -1,0 +1,18 @@
+#pragma once
+// The subcommands of the unpile CLI. Each registers its options on the app and
+// returns the action to run when it was chosen; parsing, error reporting and
+// exit codes live in main.cpp.
+#include <CLI/CLI.hpp>
+
+#include <functional>
+
+namespace unpile::cli {
+
+using Action = std::function<int()>;
+
+Action addValidate(CLI::App& app);
+Action addRefine(CLI::App& app);
+Action addPerturb(CLI::App& app);
+Action addCompare(CLI::App& app);
+
+}  // namespace unpile::cli

@@ -1,0 +1,137 @@
+// validate, refine, perturb and compare: the pose-refinement side (thesis ch. 4).
+#include "commands.hpp"
+
+#include <unpile/core/error.hpp>
+#include <unpile/io/scene_io.hpp>
+#include <unpile/refine/perturb.hpp>
+#include <unpile/refine/refine.hpp>
+#include <unpile/scene/overlaps.hpp>
+
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+namespace unpile::cli {
+namespace {
+
+nlohmann::json overlapsJson(const Scene& scene, const std::vector<PairOverlap>& overlaps) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const PairOverlap& o : overlaps)
+    list.push_back({{"a", scene.objects[o.a].id}, {"b", scene.objects[o.b].id}, {"depth", o.penetration.depth}});
+  return list;
+}
+
+void printSummary(const SceneDocument& doc, const RefineResult& r, std::ostream& out) {
+  char line[256];
+  std::snprintf(line, sizeof line, "%s: %d objects (%d movable), %d inter-penetrating pairs\n", doc.name.c_str(),
+                static_cast<int>(doc.scene.objects.size()), doc.scene.movableCount(), r.initial_overlaps);
+  out << line;
+  std::snprintf(line, sizeof line, "refine (%s): %s in %.1f ms, %d %s, total translation %.4f m\n",
+                toString(r.method).c_str(), r.success ? "inter-penetration free" : "NOT resolved",
+                r.seconds * 1e3, r.nodes, r.method == RefineMethod::kSlp ? "LPs" : "nodes", r.total_translation);
+  out << line;
+  if (!r.success) {
+    std::snprintf(line, sizeof line, "  %d pairs still overlap, total depth %.4f m\n", r.remaining_overlaps,
+                  r.remaining_depth);
+    out << line;
+  }
+}
+
+}  // namespace
+
+Action addValidate(CLI::App& app) {
+  auto scene = std::make_shared<std::string>();
+  auto out = std::make_shared<std::string>();
+  app.add_option("scene", *scene, "scene file, or - for stdin")->required();
+  app.add_option("--out", *out, "write the report here instead of stdout");
+  return [=] {
+    const SceneDocument doc = readScene(*scene);
+    const std::vector<PairOverlap> overlaps = findOverlaps(doc.scene);
+    writeJson({{"valid", true},
+               {"objects", doc.scene.objects.size()},
+               {"movable", doc.scene.movableCount()},
+               {"overlap_tolerance", kOverlapTolerance},
+               {"overlaps", overlapsJson(doc.scene, overlaps)}},
+              *out);
+    return 0;
+  };
+}
+
+Action addRefine(CLI::App& app) {
+  auto scene = std::make_shared<std::string>();
+  auto out = std::make_shared<std::string>();
+  auto method = std::make_shared<std::string>("slp");
+  auto options = std::make_shared<RefineOptions>();
+  auto summary = std::make_shared<bool>(false);
+  app.add_option("scene", *scene, "scene file, or - for stdin")->required();
+  app.add_option("--out", *out, "write the refined scene here instead of stdout");
+  app.add_option("--method", *method, "slp (default: all objects at once), astar or dls (thesis Alg. 4.2, 4.3)")
+      ->check(CLI::IsMember({"slp", "astar", "dls"}));
+  app.add_option("--max-nodes", options->max_nodes, "visited-node budget of astar and dls")->check(CLI::PositiveNumber);
+  app.add_option("--max-depth", options->max_depth, "depth limit of dls")->check(CLI::PositiveNumber);
+  app.add_option("--max-iterations", options->max_iterations, "LP budget of slp")->check(CLI::PositiveNumber);
+  app.add_flag("--summary", *summary,
+               "print a short human-readable summary on stdout (the scene then goes only to --out)");
+  return [=] {
+    const SceneDocument doc = readScene(*scene);
+    RefineOptions opts = *options;
+    opts.method = refineMethodFromString(*method);
+    const RefineResult result = refine(doc.scene, opts);
+    nlohmann::json refined = sceneJson(doc, applyTranslations(doc.scene, result.translations));
+    refined["refinement"] = {{"success", result.success},
+                             {"method", toString(result.method)},
+                             {"nodes", result.nodes},
+                             {"seconds", result.seconds},
+                             {"total_translation", result.total_translation},
+                             {"initial_overlaps", result.initial_overlaps},
+                             {"remaining_overlaps", result.remaining_overlaps},
+                             {"remaining_depth", result.remaining_depth}};
+    if (*summary) {
+      printSummary(doc, result, std::cout);
+      if (!out->empty()) writeJson(refined, *out);
+    } else {
+      writeJson(refined, *out);
+    }
+    return 0;
+  };
+}
+
+Action addPerturb(CLI::App& app) {
+  auto scene = std::make_shared<std::string>();
+  auto out = std::make_shared<std::string>();
+  auto options = std::make_shared<PerturbOptions>();
+  app.add_option("scene", *scene, "scene file, or - for stdin")->required();
+  app.add_option("--out", *out, "write the noisy scene here instead of stdout");
+  app.add_option("--sigma-t", options->sigma_translation, "std. dev. of each translation component, m")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--sigma-r", options->sigma_rotation_deg, "std. dev. of each Euler angle, degrees")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--seed", options->seed, "random seed");
+  return [=] {
+    const SceneDocument doc = readScene(*scene);
+    writeJson(sceneJson(doc, perturb(doc.scene, *options)), *out);
+    return 0;
+  };
+}
+
+Action addCompare(CLI::App& app) {
+  auto refined = std::make_shared<std::string>();
+  auto truth = std::make_shared<std::string>();
+  auto initial = std::make_shared<std::string>();
+  auto out = std::make_shared<std::string>();
+  app.add_option("scene", *refined, "refined scene")->required();
+  app.add_option("truth", *truth, "ground-truth scene")->required();
+  app.add_option("--initial", *initial, "the noisy scene the refinement started from")->required();
+  app.add_option("--out", *out, "write the report here instead of stdout");
+  return [=] {
+    const SceneDocument r = readScene(*refined), t = readScene(*truth), d = readScene(*initial);
+    for (const SceneObject& o : t.scene.objects)
+      if (!o.is_static && (!r.scene.find(o.id) || !d.scene.find(o.id)))
+        throw InputError(r.scene.find(o.id) ? *initial : *refined, o.id, "id", "object of the truth scene is missing");
+    const PoseError e = poseError(r.scene, t.scene, d.scene);
+    writeJson({{"ipe", e.ipe}, {"rpe", e.rpe}, {"per", e.per}}, *out);
+    return 0;
+  };
+}
+
+}  // namespace unpile::cli
