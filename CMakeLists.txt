@@ -23,7 +23,8 @@ pkg_check_modules(CLP REQUIRED IMPORTED_TARGET clp)
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 find_package(Threads REQUIRED)
 
-# One target per module (core <- geometry <- scene <- {io, refine}).
+# One target per module: core <- geometry <- scene <- {io, refine, contacts};
+# contacts <- statics <- decision.
 function(unpile_module name)
   cmake_parse_arguments(M "" "" "SOURCES;PUBLIC;PRIVATE" ${ARGN})
   add_library(unpile_${name} ${M_SOURCES})
@@ -56,8 +57,22 @@ unpile_module(refine
   PUBLIC unpile::scene
   PRIVATE PkgConfig::CLP)
 
+unpile_module(contacts
+  SOURCES src/contacts/contacts.cpp src/contacts/convex2d.cpp
+  PUBLIC unpile::scene)
+
+unpile_module(statics
+  SOURCES src/statics/equilibrium.cpp src/statics/support.cpp
+  PUBLIC unpile::contacts
+  PRIVATE PkgConfig::CLP Threads::Threads)
+
+unpile_module(decision
+  SOURCES src/decision/decision.cpp src/decision/plan.cpp
+  PUBLIC unpile::statics)
+
 add_library(unpile INTERFACE)
-target_link_libraries(unpile INTERFACE unpile::geometry unpile::scene unpile::io unpile::refine)
+target_link_libraries(unpile INTERFACE unpile::geometry unpile::scene unpile::io unpile::refine
+                                       unpile::contacts unpile::statics unpile::decision)
 
 add_subdirectory(apps/unpile)
 

@@ -14,5 +14,8 @@ Action addValidate(CLI::App& app);
 Action addRefine(CLI::App& app);
 Action addPerturb(CLI::App& app);
 Action addCompare(CLI::App& app);
+Action addAnalyze(CLI::App& app);
+Action addPlan(CLI::App& app);
+Action addRun(CLI::App& app);
 
 }  // namespace unpile::cli

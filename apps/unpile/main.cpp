@@ -6,6 +6,7 @@
 
 #include <iostream>
 #include <map>
+#include <string>
 
 int main(int argc, char** argv) {
   CLI::App app{"unpile: safe object extraction from piles (Mojtahedzadeh 2016)", "unpile"};
@@ -16,6 +17,10 @@ int main(int argc, char** argv) {
     CLI::App* sub = app.add_subcommand(name, help);
     actions[sub] = registrar(*sub);
   };
+  add("analyze", "contacts, ACT and SUPP relations, cost of removing each object, safest objects",
+      unpile::cli::addAnalyze);
+  add("plan", "a whole unloading sequence: remove the safest object, analyse again, repeat", unpile::cli::addPlan);
+  add("run", "the whole chain on detected objects: refine, analyze, plan, with a summary", unpile::cli::addRun);
   add("validate", "check a scene; list inter-penetrating pairs with their depth", unpile::cli::addValidate);
   add("refine", "resolve inter-penetrations by the smallest translations", unpile::cli::addRefine);
   add("perturb", "add Gaussian pose noise to the movable objects", unpile::cli::addPerturb);
@@ -35,7 +40,10 @@ int main(int argc, char** argv) {
     for (auto& [sub, action] : actions)
       if (sub->parsed()) return action();
   } catch (const unpile::InputError& e) {
-    std::cerr << e.what() << "\n";
+    std::string line = e.what();  // one line, whatever the ids and file names hold
+    for (char& c : line)
+      if (c == '\n' || c == '\r') c = ' ';
+    std::cerr << line << "\n";
     return 2;
   } catch (const std::exception& e) {
     std::cerr << "unpile: " << e.what() << "\n";

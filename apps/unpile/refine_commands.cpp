@@ -1,5 +1,6 @@
 // validate, refine, perturb and compare: the pose-refinement side (thesis ch. 4).
 #include "commands.hpp"
+#include "reports.hpp"
 
 #include <unpile/core/error.hpp>
 #include <unpile/io/scene_io.hpp>
@@ -19,22 +20,6 @@ nlohmann::json overlapsJson(const Scene& scene, const std::vector<PairOverlap>& 
   for (const PairOverlap& o : overlaps)
     list.push_back({{"a", scene.objects[o.a].id}, {"b", scene.objects[o.b].id}, {"depth", o.penetration.depth}});
   return list;
-}
-
-void printSummary(const SceneDocument& doc, const RefineResult& r, std::ostream& out) {
-  char line[256];
-  std::snprintf(line, sizeof line, "%s: %d objects (%d movable), %d inter-penetrating pairs\n", doc.name.c_str(),
-                static_cast<int>(doc.scene.objects.size()), doc.scene.movableCount(), r.initial_overlaps);
-  out << line;
-  std::snprintf(line, sizeof line, "refine (%s): %s in %.1f ms, %d %s, total translation %.4f m\n",
-                toString(r.method).c_str(), r.success ? "inter-penetration free" : "NOT resolved",
-                r.seconds * 1e3, r.nodes, r.method == RefineMethod::kSlp ? "LPs" : "nodes", r.total_translation);
-  out << line;
-  if (!r.success) {
-    std::snprintf(line, sizeof line, "  %d pairs still overlap, total depth %.4f m\n", r.remaining_overlaps,
-                  r.remaining_depth);
-    out << line;
-  }
 }
 
 }  // namespace
@@ -78,16 +63,9 @@ Action addRefine(CLI::App& app) {
     opts.method = refineMethodFromString(*method);
     const RefineResult result = refine(doc.scene, opts);
     nlohmann::json refined = sceneJson(doc, applyTranslations(doc.scene, result.translations));
-    refined["refinement"] = {{"success", result.success},
-                             {"method", toString(result.method)},
-                             {"nodes", result.nodes},
-                             {"seconds", result.seconds},
-                             {"total_translation", result.total_translation},
-                             {"initial_overlaps", result.initial_overlaps},
-                             {"remaining_overlaps", result.remaining_overlaps},
-                             {"remaining_depth", result.remaining_depth}};
+    refined["refinement"] = refinementJson(result);
     if (*summary) {
-      printSummary(doc, result, std::cout);
+      std::cout << refineSummary(doc, result);
       if (!out->empty()) writeJson(refined, *out);
     } else {
       writeJson(refined, *out);

@@ -1,11 +1,28 @@
 #include "json_fields.hpp"
 
+#include <climits>
+#include <cstdint>
 #include <cmath>
+#include <cstdio>
 
 namespace unpile::io {
 
+std::string oneLine(const std::string& text) {
+  std::string out;
+  for (const char c : text) {
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) {
+      char escaped[8];
+      std::snprintf(escaped, sizeof escaped, "\\x%02x", static_cast<unsigned>(static_cast<unsigned char>(c)));
+      out += escaped;
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
+
 void FieldContext::fail(const std::string& field, const std::string& problem) const {
-  throw InputError(file_, object_, path(field), problem);
+  throw InputError(oneLine(file_), oneLine(object_), oneLine(path(field)), oneLine(problem));
 }
 
 const nlohmann::json& FieldContext::required(const nlohmann::json& parent, const std::string& field) const {
@@ -34,6 +51,9 @@ double FieldContext::positive(const nlohmann::json& value, const std::string& fi
 
 int FieldContext::integer(const nlohmann::json& value, const std::string& field) const {
   if (!value.is_number_integer()) fail(field, "expected an integer, got " + value.dump());
+  if (value.is_number_unsigned() ? value.get<std::uint64_t>() > static_cast<std::uint64_t>(INT_MAX)
+                                 : value.get<std::int64_t>() < INT_MIN || value.get<std::int64_t>() > INT_MAX)
+    fail(field, "integer out of range: " + value.dump());
   return value.get<int>();
 }
 

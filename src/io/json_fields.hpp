@@ -11,13 +11,20 @@
 
 namespace unpile::io {
 
+// `text` with control characters escaped, so that an error message stays one line
+// whatever strings the file holds (ids, type names, file names).
+std::string oneLine(const std::string& text);
+
 class FieldContext {
  public:
   FieldContext(std::string file, std::string object, std::string prefix = "")
       : file_(std::move(file)), object_(std::move(object)), prefix_(std::move(prefix)) {}
 
   FieldContext nested(const std::string& field) const { return {file_, object_, path(field)}; }
-  std::string path(const std::string& field) const { return prefix_.empty() ? field : prefix_ + "." + field; }
+  // The empty field names the prefix itself (the object or array being checked).
+  std::string path(const std::string& field) const {
+    return prefix_.empty() ? field : field.empty() ? prefix_ : prefix_ + "." + field;
+  }
   [[noreturn]] void fail(const std::string& field, const std::string& problem) const;
 
   const nlohmann::json& required(const nlohmann::json& parent, const std::string& field) const;

@@ -3,6 +3,7 @@
 
 #include "json_fields.hpp"
 
+#include <cmath>
 #include <fstream>
 #include <iostream>
 #include <iterator>
@@ -13,6 +14,7 @@ namespace unpile {
 namespace {
 
 using io::FieldContext;
+using io::oneLine;
 using nlohmann::json;
 
 constexpr int kDefaultSegments = 36;
@@ -141,11 +143,118 @@ SceneObject readObject(const std::string& file, const json& entry, size_t index,
   return o;
 }
 
+// A field's path in the document: keys and array indices from the top level.
+struct Step {
+  std::string key;
+  std::size_t index = 0;
+  bool is_index = false;
+};
+using Path = std::vector<Step>;
+
+std::string pathString(Path::const_iterator begin, Path::const_iterator end) {
+  std::string s;
+  for (auto it = begin; it != end; ++it)
+    s += it->is_index ? "[" + std::to_string(it->index) + "]" : (s.empty() ? "" : ".") + it->key;
+  return s;
+}
+
+// Rejects the value at `path`, naming the object when the path lies in objects[k]
+// and that entry has an id, and the field relative to the object.
+[[noreturn]] void failAt(const std::string& file, const json& doc, const Path& path, const std::string& problem) {
+  if (path.size() > 2 && !path[0].is_index && path[0].key == "objects" && path[1].is_index && doc.is_object()) {
+    const auto objects = doc.find("objects");
+    if (objects != doc.end() && objects->is_array() && path[1].index < objects->size()) {
+      const json& entry = (*objects)[path[1].index];
+      const auto id = entry.is_object() ? entry.find("id") : entry.end();
+      if (entry.is_object() && id != entry.end() && id->is_string() && !id->get_ref<const std::string&>().empty())
+        FieldContext(file, id->get<std::string>()).fail(pathString(path.begin() + 2, path.end()), problem);
+    }
+  }
+  FieldContext(file, "").fail(pathString(path.begin(), path.end()), problem);
+}
+
+// True, with `path` naming it, when `value` holds a NaN or an infinity anywhere
+// (also in fields the reader does not know, which would be written as null).
+bool findNonFinite(const json& value, Path& path) {
+  if (value.is_number_float()) return !std::isfinite(value.get<double>());
+  if (value.is_object()) {
+    for (const auto& [key, item] : value.items()) {
+      path.push_back({key});
+      if (findNonFinite(item, path)) return true;
+      path.pop_back();
+    }
+  } else if (value.is_array()) {
+    for (std::size_t i = 0; i < value.size(); ++i) {
+      path.push_back({"", i, true});
+      if (findNonFinite(value[i], path)) return true;
+      path.pop_back();
+    }
+  }
+  return false;
+}
+
+// nlohmann rejects a number too large for a double (1e999) with out_of_range 406,
+// not a parse error, and without saying where. This SAX pass finds its path.
+class OverflowLocator : public nlohmann::json_sax<json> {
+ public:
+  Path path;               // of the value being parsed when parsing stopped
+  std::string token;       // the offending number as written
+  std::size_t position = 0;
+  bool overflow = false;
+
+  bool null() override { return value(); }
+  bool boolean(bool) override { return value(); }
+  bool number_integer(number_integer_t) override { return value(); }
+  bool number_unsigned(number_unsigned_t) override { return value(); }
+  bool number_float(number_float_t, const string_t&) override { return value(); }
+  bool string(string_t&) override { return value(); }
+  bool binary(binary_t&) override { return value(); }
+  bool start_object(std::size_t) override { path.push_back({}); return true; }
+  bool key(string_t& key) override { path.back().key = key; return true; }
+  bool end_object() override { path.pop_back(); return value(); }
+  bool start_array(std::size_t) override { path.push_back({"", 0, true}); return true; }
+  bool end_array() override { path.pop_back(); return value(); }
+  bool parse_error(std::size_t pos, const std::string& last_token, const nlohmann::detail::exception& e) override {
+    overflow = e.id == 406;
+    position = pos;
+    token = last_token;
+    return false;
+  }
+
+ private:
+  bool value() {
+    if (!path.empty() && path.back().is_index) ++path.back().index;
+    return true;
+  }
+};
+
+[[noreturn]] void failOverflow(std::string text, const std::string& name) {
+  OverflowLocator first;
+  json::sax_parse(text, &first);
+  if (!first.overflow) throw InputError(oneLine(name), "", "", "unreadable JSON: number out of range");
+  // Parse a copy with the overflowing numbers replaced, so that the object's id is
+  // known even when it comes after the bad number.
+  json repaired;
+  for (int attempt = 0; attempt < 1000; ++attempt) {
+    OverflowLocator next;
+    if (json::sax_parse(text, &next)) {
+      repaired = json::parse(text, nullptr, false);
+      break;
+    }
+    const std::size_t at = next.overflow ? text.rfind(next.token, next.position) : std::string::npos;
+    if (at == std::string::npos) break;
+    text.replace(at, next.token.size(), "0");
+  }
+  failAt(name, repaired, first.path, "number out of range (not finite): " + first.token);
+}
+
 json parseText(const std::string& text, const std::string& name) {
   try {
     return json::parse(text);
-  } catch (const json::parse_error& e) {
-    throw InputError(name, "", "", std::string("unreadable JSON: ") + e.what());
+  } catch (const json::out_of_range&) {
+    failOverflow(text, name);
+  } catch (const json::exception& e) {
+    throw InputError(oneLine(name), "", "", std::string("unreadable JSON: ") + e.what());
   }
 }
 
@@ -157,6 +266,8 @@ SceneDocument parseScene(const json& input, const std::string& name) {
   doc.name = name;
   doc.json = input;
   ctx.object(input, "(top level)");
+  Path bad;
+  if (findNonFinite(input, bad)) failAt(name, input, bad, "not a finite number");
 
   if (const json* up = ctx.optional(input, "up")) {
     const Vec3 u = ctx.vec3(*up, "up");
@@ -177,7 +288,7 @@ SceneDocument parseScene(const json& input, const std::string& name) {
   std::set<std::string> ids;
   for (size_t k = 0; k < objects.size(); ++k) {
     SceneObject o = readObject(name, objects[k], k, defaults, X_IS);
-    if (!ids.insert(o.id).second) throw InputError(name, o.id, "id", "duplicate id");
+    if (!ids.insert(o.id).second) FieldContext(name, o.id).fail("id", "duplicate id");
     doc.object_of_entry.push_back(static_cast<int>(doc.scene.objects.size()));
     doc.scene.objects.push_back(std::move(o));
   }
@@ -191,7 +302,7 @@ SceneDocument parseScene(const json& input, const std::string& name) {
     if (const json* p = cctx.optional(*c, "position")) position = cctx.vec3(*p, "position");
     for (SceneObject& wall : iso20Container(doc.q_IS * position, defaults.friction)) {
       if (!ids.insert(wall.id).second)
-        throw InputError(name, wall.id, "id", "duplicate id: the iso20 container adds an object of this id");
+        FieldContext(name, wall.id).fail("id", "duplicate id: the iso20 container adds an object of this id");
       doc.scene.objects.push_back(std::move(wall));
     }
   }
@@ -204,7 +315,7 @@ SceneDocument readScene(const std::string& path) {
     text.assign(std::istreambuf_iterator<char>(std::cin), {});
   } else {
     std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError(path, "", "", "cannot open the file");
+    if (!in) throw InputError(oneLine(path), "", "", "cannot open the file");
     std::ostringstream buffer;
     buffer << in.rdbuf();
     text = buffer.str();

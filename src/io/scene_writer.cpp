@@ -1,5 +1,6 @@
 #include <unpile/core/error.hpp>
 #include <unpile/io/scene_io.hpp>
+#include <unpile/scene/container.hpp>
 
 #include <cstdio>
 #include <filesystem>
@@ -49,7 +50,17 @@ nlohmann::json convexJson(const ConvexPolyhedron& hull) {
 
 nlohmann::json newSceneJson(const Scene& scene, bool iso20_container) {
   nlohmann::json out = {{"up", {0, 0, 1}}, {"objects", nlohmann::json::array()}};
-  if (iso20_container) out["container"] = {{"type", "iso20"}, {"position", {0, 0, 0}}};
+  if (iso20_container) {
+    // The preset's position, recovered from where its floor is (a shifted container stays shifted).
+    // The walls take their friction from the defaults; every other object states its own.
+    Vec3 position = Vec3::Zero();
+    for (const SceneObject& o : scene.objects)
+      if (o.from_container && o.id == "floor") {
+        position = o.X_WO.translation() - iso20Container(Vec3::Zero(), o.friction).front().X_WO.translation();
+        out["defaults"] = {{"friction", o.friction}};
+      }
+    out["container"] = {{"type", "iso20"}, {"position", positionJson(position)}};
+  }
   for (const SceneObject& o : scene.objects) {
     if (iso20_container && o.from_container) continue;
     nlohmann::json shape;
@@ -74,8 +85,9 @@ nlohmann::json newSceneJson(const Scene& scene, bool iso20_container) {
   return out;
 }
 
-void writeJson(const nlohmann::json& json, const std::string& path) {
-  const std::string text = json.dump(2) + "\n";
+void writeJson(const nlohmann::json& json, const std::string& path) { writeText(json.dump(2) + "\n", path); }
+
+void writeText(const std::string& text, const std::string& path) {
   if (path.empty() || path == "-") {
     std::cout << text << std::flush;
     return;

@@ -40,5 +40,6 @@ Vec3 toFileFrame(const SceneDocument& doc, const Vec3& v_I);
 // Writes JSON to `path` ("-" or empty: stdout). A file is written whole or not at
 // all: the text goes to a temporary file beside it that is then renamed.
 void writeJson(const nlohmann::json& json, const std::string& path);
+void writeText(const std::string& text, const std::string& path);
 
 }  // namespace unpile

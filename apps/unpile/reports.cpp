@@ -1,0 +1,133 @@
+#include "reports.hpp"
+
+#include <cstdio>
+#include <map>
+#include <sstream>
+
+namespace unpile::cli {
+namespace {
+
+nlohmann::json vecJson(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
+
+nlohmann::json idsJson(const Scene& scene, const std::vector<int>& objects) {
+  nlohmann::json ids = nlohmann::json::array();
+  for (int i : objects) ids.push_back(scene.objects[i].id);
+  return ids;
+}
+
+std::string idList(const Scene& scene, const std::vector<int>& objects) {
+  std::string s;
+  for (int i : objects) s += (s.empty() ? "" : " ") + scene.objects[i].id;
+  return s.empty() ? "-" : s;
+}
+
+std::string format(const char* fmt, auto... args) {
+  char buffer[512];
+  std::snprintf(buffer, sizeof buffer, fmt, args...);
+  return buffer;
+}
+
+}  // namespace
+
+nlohmann::json refinementJson(const RefineResult& r) {
+  return {{"success", r.success},
+          {"method", toString(r.method)},
+          {"nodes", r.nodes},
+          {"seconds", r.seconds},
+          {"total_translation", r.total_translation},
+          {"initial_overlaps", r.initial_overlaps},
+          {"remaining_overlaps", r.remaining_overlaps},
+          {"remaining_depth", r.remaining_depth}};
+}
+
+nlohmann::json analysisJson(const SceneDocument& doc, const SceneAnalysis& a) {
+  const Scene& scene = doc.scene;
+  nlohmann::json contacts = nlohmann::json::array();
+  for (const Contact& c : a.contacts) {
+    nlohmann::json points = nlohmann::json::array();
+    for (const Vec3& p : c.points) points.push_back(vecJson(toFileFrame(doc, p)));
+    contacts.push_back({{"a", scene.objects[c.a].id},
+                        {"b", scene.objects[c.b].id},
+                        {"type", toString(c.type)},
+                        {"points", points},
+                        {"normal", vecJson(toFileFrame(doc, c.normal))},
+                        {"gap", c.gap}});
+  }
+  nlohmann::json act = nlohmann::json::array();
+  for (const Act& r : a.support.act)
+    act.push_back({{"actor", scene.objects[r.actor].id}, {"reactor", scene.objects[r.reactor].id}});
+  nlohmann::json support = nlohmann::json::array();
+  for (const SupportRelation& s : a.support.support)
+    support.push_back({{"supporter", scene.objects[s.supporter].id},
+                       {"supported", scene.objects[s.supported].id},
+                       {"direct", s.direct}});
+  nlohmann::json objects = nlohmann::json::array();
+  for (const ObjectDecision& o : a.decision.objects)
+    objects.push_back({{"id", scene.objects[o.object].id},
+                       {"supports", idsJson(scene, o.supports)},
+                       {"cost", o.cost},
+                       {"safe", o.safe()}});
+  return {{"equilibrium", a.support.equilibrium},
+          {"unstable", idsJson(scene, a.support.unstable)},
+          {"contacts", contacts},
+          {"act", act},
+          {"support", support},
+          {"objects", objects},
+          {"safest", idsJson(scene, a.decision.safest)}};
+}
+
+nlohmann::json planJson(const SceneDocument& doc, const Plan& plan) {
+  nlohmann::json steps = nlohmann::json::array();
+  for (const PlanStep& s : plan.steps) {
+    nlohmann::json step = {{"remove", doc.scene.objects[s.object].id}, {"cost", s.cost}};
+    if (s.hold) step["hold"] = doc.scene.objects[*s.hold].id;
+    if (!s.moved.empty()) step["moved"] = idsJson(doc.scene, s.moved);
+    steps.push_back(step);
+  }
+  nlohmann::json out = {{"steps", steps}, {"complete", plan.complete}};
+  if (!plan.note.empty()) out["note"] = plan.note;
+  return out;
+}
+
+std::string costTable(const SceneDocument& doc, const SceneAnalysis& a) {
+  std::map<int, std::vector<int>> by_cost;
+  for (const ObjectDecision& o : a.decision.objects) by_cost[o.cost].push_back(o.object);
+  std::ostringstream out;
+  out << "cost  objects\n";
+  for (const auto& [cost, objects] : by_cost) out << format("%4d  ", cost) << idList(doc.scene, objects) << "\n";
+  if (!a.support.equilibrium) out << "not at rest as given: " << idList(doc.scene, a.support.unstable) << "\n";
+  return out.str();
+}
+
+std::string refineSummary(const SceneDocument& doc, const RefineResult& r) {
+  std::string s = format("%s: %d objects (%d movable), %d inter-penetrating pairs\n", doc.name.c_str(),
+                         static_cast<int>(doc.scene.objects.size()), doc.scene.movableCount(), r.initial_overlaps);
+  s += format("refine (%s): %s in %.1f ms, %d %s, total translation %.4f m\n", toString(r.method).c_str(),
+              r.success ? "inter-penetration free" : "NOT resolved", r.seconds * 1e3, r.nodes,
+              r.method == RefineMethod::kSlp ? "LPs" : "nodes", r.total_translation);
+  if (!r.success) s += format("  %d pairs still overlap, total depth %.4f m\n", r.remaining_overlaps, r.remaining_depth);
+  return s;
+}
+
+std::string runSummary(const SceneDocument& doc, const RefineResult& refined, const Scene& consistent,
+                       const SceneAnalysis& a, const Plan& plan) {
+  std::string s = refineSummary(doc, refined);
+  std::map<ContactType, int> types;
+  for (const Contact& c : a.contacts) ++types[c.type];
+  s += format("contacts: %d (face-face %d, edge-face %d, vertex-face %d, edge-edge %d), %d ACT, %d SUPP\n",
+              static_cast<int>(a.contacts.size()), types[ContactType::kFaceFace], types[ContactType::kEdgeFace],
+              types[ContactType::kVertexFace], types[ContactType::kEdgeEdge], static_cast<int>(a.support.act.size()),
+              static_cast<int>(a.support.support.size()));
+  if (!a.support.equilibrium) s += "pile cannot be at rest as given: " + idList(consistent, a.support.unstable) + "\n";
+  s += "safest to remove first: " + idList(consistent, a.decision.safest) + "\n";
+  s += format("unloading plan (%d steps%s):", static_cast<int>(plan.steps.size()), plan.complete ? "" : ", incomplete");
+  for (const PlanStep& step : plan.steps) {
+    s += " " + consistent.objects[step.object].id;
+    if (step.hold) s += "(hold " + consistent.objects[*step.hold].id + ")";
+  }
+  s += "\n";
+  if (!plan.note.empty()) s += plan.note + "\n";
+  return s;
+}
+
+}  // namespace unpile::cli

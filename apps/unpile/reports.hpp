@@ -1,0 +1,22 @@
+#pragma once
+// JSON reports and human-readable summaries of the CLI (CONTRACT.md field names).
+// Geometry in reports is in the scene file's own frame.
+#include <unpile/decision/decision.hpp>
+#include <unpile/io/scene_io.hpp>
+#include <unpile/refine/refine.hpp>
+
+#include <string>
+
+namespace unpile::cli {
+
+nlohmann::json refinementJson(const RefineResult& result);
+nlohmann::json analysisJson(const SceneDocument& doc, const SceneAnalysis& analysis);
+nlohmann::json planJson(const SceneDocument& doc, const Plan& plan);
+
+// The movable objects grouped by removal cost, cheapest first (thesis Table 5.5).
+std::string costTable(const SceneDocument& doc, const SceneAnalysis& analysis);
+std::string refineSummary(const SceneDocument& doc, const RefineResult& result);
+std::string runSummary(const SceneDocument& doc, const RefineResult& refined, const Scene& consistent,
+                       const SceneAnalysis& analysis, const Plan& plan);
+
+}  // namespace unpile::cli

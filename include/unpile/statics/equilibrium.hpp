@@ -1,0 +1,66 @@
+#pragma once
+// Static equilibrium under unknown masses and friction (thesis §5.2.3, eqs. 5.2-5.5)
+// as a linear program (COIN-OR CLP).
+//
+// Contact forces act at the vertices of each contact region: any point of action
+// in the region is a convex combination of them, so this is exact, not sampled.
+// Each vertex force lies in an *inscribed* friction pyramid with generators
+// n + mu (cos t_j u + sin t_j v), so "feasible" is physically feasible under
+// Coulomb friction with the contact's mu (the smaller of the two objects'
+// bounds; feasibility is monotone in mu, so mu_max is the only value to test).
+// The normal part is compressive by construction. Force and torque balance hold
+// for every free body about its centroid; masses are LP variables within their
+// bounds, which couples bodies solved together.
+#include <unpile/contacts/contacts.hpp>
+
+#include <vector>
+
+namespace unpile {
+
+struct StaticsOptions {
+  int friction_cone_edges = 8;  // generators of the inscribed friction pyramid (>= 3)
+  // Thesis §5.2.3, case 3: across a (near-)vertical separating plane the ACT
+  // relation is unknown and only a normal force is modelled. Turning this on
+  // lets side friction hold objects, which a real pile may not keep.
+  bool side_friction = false;
+  double vertical_plane_tolerance_deg = 1.0;  // planes this close to vertical give no ACT
+  double gravity = 9.81;                      // m/s^2, along -z
+};
+
+// ACT(actor, reactor), Proposition 5.1: across a plane that is not vertical, the
+// object on the upper side acts on the one below.
+struct Act {
+  int actor = 0, reactor = 0;
+};
+std::vector<Act> actRelations(const std::vector<Contact>& contacts, const StaticsOptions& options = {});
+
+// Answers "can these bodies stand?" for one scene and its contacts. Thread-safe:
+// every query builds its own LP.
+class EquilibriumSolver {
+ public:
+  EquilibriumSolver(const Scene& scene, const std::vector<Contact>& contacts, const StaticsOptions& options = {});
+
+  // Can the bodies in `free` be at rest together, masses within bounds, with the
+  // bodies flagged in `removed` gone and every other body held where it is?
+  bool canStand(const std::vector<int>& free, const std::vector<char>& removed) const;
+
+  // When they cannot: the bodies that need a residual wrench in the solution of
+  // least total residual (a small set that must move for the rest to stand).
+  std::vector<int> leastResidualFailures(const std::vector<int>& free, const std::vector<char>& removed) const;
+
+  // Contacts of each object (indices into the contact list).
+  const std::vector<std::vector<int>>& contactsOf() const { return contacts_of_; }
+  const std::vector<Contact>& contacts() const { return contacts_; }
+
+ private:
+  struct Lp;
+  Lp build(const std::vector<int>& free, const std::vector<char>& removed, bool with_residuals) const;
+
+  const Scene& scene_;
+  std::vector<Contact> contacts_;
+  StaticsOptions options_;
+  std::vector<std::vector<int>> contacts_of_;
+  std::vector<Vec3List> generators_;  // per contact, force directions on object a
+};
+
+}  // namespace unpile

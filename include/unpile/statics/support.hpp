@@ -1,0 +1,46 @@
+#pragma once
+// Support relations (thesis §5.2.3, Algorithm 5.2): SUPP(Z, X) when removing Z
+// makes X lose its motionless state, directly or through others.
+#include <unpile/statics/equilibrium.hpp>
+
+#include <vector>
+
+namespace unpile {
+
+enum class SupportAnalysis {
+  // Algorithm 5.2: X with its other neighbours held fixed; SUPP(Z, X) when X
+  // cannot stand once Z is gone; then the transitive closure.
+  kLocal,
+  // Remove Z; the objects that can no longer stand go too, repeatedly; then what
+  // remains must stand jointly (masses within bounds), or who must fall goes.
+  kCascade,
+};
+
+struct SupportOptions {
+  SupportAnalysis analysis = SupportAnalysis::kCascade;
+  StaticsOptions statics;
+  int threads = 0;  // removals analysed in parallel; 0: all hardware threads
+};
+
+struct SupportRelation {
+  int supporter = 0, supported = 0;
+  bool direct = false;  // the two touch, and the supported object fails without the supporter alone
+};
+
+struct SupportReport {
+  bool equilibrium = true;   // the scene as given can be at rest jointly
+  std::vector<int> unstable; // when not: the objects that cannot
+  std::vector<Act> act;
+  std::vector<SupportRelation> support;          // sorted by (supporter, supported)
+  std::vector<std::vector<int>> supports;        // per object: movable objects that lose rest without it
+};
+
+SupportReport analyzeSupport(const Scene& scene, const std::vector<Contact>& contacts,
+                             const SupportOptions& options = {});
+
+// The movable objects that cannot stay at rest once `removed` are gone, with
+// `held` objects kept in place (a second arm); `removed` themselves excluded.
+std::vector<int> fallingAfterRemoval(const EquilibriumSolver& solver, const Scene& scene,
+                                     const std::vector<int>& removed, const std::vector<int>& held = {});
+
+}  // namespace unpile

@@ -1,0 +1,165 @@
+#include <unpile/statics/support.hpp>
+
+#include <algorithm>
+#include <atomic>
+#include <set>
+#include <thread>
+
+namespace unpile {
+namespace {
+
+// The movable, present, not-held objects in contact with `object`.
+std::vector<int> neighbours(const EquilibriumSolver& solver, const Scene& scene, int object) {
+  std::vector<int> result;
+  for (int k : solver.contactsOf()[object]) {
+    const Contact& c = solver.contacts()[k];
+    const int other = c.a == object ? c.b : c.a;
+    if (!scene.objects[other].is_static) result.push_back(other);
+  }
+  std::sort(result.begin(), result.end());
+  result.erase(std::unique(result.begin(), result.end()), result.end());
+  return result;
+}
+
+// The free bodies connected to any of `seeds` through contacts between free bodies:
+// components not touched by a change keep the equilibrium they had.
+std::vector<int> componentOf(const EquilibriumSolver& solver, const Scene& scene, const std::vector<int>& seeds,
+                             const std::vector<char>& blocked) {
+  std::vector<char> visited(scene.objects.size(), 0);
+  std::vector<int> stack, component;
+  for (int s : seeds)
+    if (!blocked[s] && !visited[s]) { visited[s] = 1; stack.push_back(s); }
+  while (!stack.empty()) {
+    const int x = stack.back();
+    stack.pop_back();
+    component.push_back(x);
+    for (int y : neighbours(solver, scene, x))
+      if (!blocked[y] && !visited[y]) { visited[y] = 1; stack.push_back(y); }
+  }
+  std::sort(component.begin(), component.end());
+  return component;
+}
+
+template <typename Work>
+void parallelFor(int count, int threads, Work work) {
+  const int n = std::max(1, std::min(count, threads > 0 ? threads : static_cast<int>(std::thread::hardware_concurrency())));
+  std::atomic<int> next{0};
+  std::vector<std::thread> pool;
+  auto run = [&] {
+    for (int i = next++; i < count; i = next++) work(i);
+  };
+  for (int t = 1; t < n; ++t) pool.emplace_back(run);
+  run();
+  for (std::thread& t : pool) t.join();
+}
+
+}  // namespace
+
+std::vector<int> fallingAfterRemoval(const EquilibriumSolver& solver, const Scene& scene,
+                                     const std::vector<int>& removed_objects, const std::vector<int>& held) {
+  const int n = static_cast<int>(scene.objects.size());
+  std::vector<char> removed(n, 0), blocked(n, 0);  // blocked: not free to move (static, held or gone)
+  for (int i = 0; i < n; ++i) blocked[i] = scene.objects[i].is_static;
+  for (int h : held) blocked[h] = 1;
+  std::vector<int> fallen, frontier;
+  for (int r : removed_objects) {
+    removed[r] = blocked[r] = 1;
+    for (int y : neighbours(solver, scene, r)) frontier.push_back(y);
+  }
+  auto fall = [&](int x) {
+    removed[x] = blocked[x] = 1;
+    fallen.push_back(x);
+    for (int y : neighbours(solver, scene, x)) frontier.push_back(y);
+  };
+  while (!frontier.empty()) {
+    // Local sweep: each touched object with its neighbours held (cheap LPs).
+    while (!frontier.empty()) {
+      const int x = frontier.back();
+      frontier.pop_back();
+      if (!blocked[x] && !solver.canStand({x}, removed)) fall(x);
+    }
+    // Joint check of what the removals touched; who must fall goes too.
+    std::vector<int> seeds;
+    for (int i = 0; i < n; ++i)
+      if (removed[i])
+        for (int y : neighbours(solver, scene, i)) seeds.push_back(y);
+    const std::vector<int> component = componentOf(solver, scene, seeds, blocked);
+    if (solver.canStand(component, removed)) break;
+    const std::vector<int> failing = solver.leastResidualFailures(component, removed);
+    if (failing.empty()) break;  // infeasible only within LP tolerance
+    for (int x : failing) fall(x);
+  }
+  std::sort(fallen.begin(), fallen.end());
+  return fallen;
+}
+
+SupportReport analyzeSupport(const Scene& scene, const std::vector<Contact>& contacts, const SupportOptions& options) {
+  const int n = static_cast<int>(scene.objects.size());
+  const EquilibriumSolver solver(scene, contacts, options.statics);
+  SupportReport report;
+  report.act = actRelations(contacts, options.statics);
+
+  // Does the scene as given stand? Every movable object, jointly.
+  std::vector<int> movable;
+  for (int i = 0; i < n; ++i)
+    if (!scene.objects[i].is_static) movable.push_back(i);
+  if (!solver.canStand(movable, std::vector<char>(n, 0))) {
+    report.equilibrium = false;
+    // Who cannot: a cascade that starts from nothing removed, seeded by everything.
+    std::vector<int> falling = solver.leastResidualFailures(movable, std::vector<char>(n, 0));
+    std::vector<int> more = fallingAfterRemoval(solver, scene, falling);
+    falling.insert(falling.end(), more.begin(), more.end());
+    std::sort(falling.begin(), falling.end());
+    report.unstable = falling;
+  }
+
+  // Which objects to test for removal: every object with a contact.
+  std::vector<int> candidates;
+  for (int i = 0; i < n; ++i)
+    if (!solver.contactsOf()[i].empty() && !std::binary_search(report.unstable.begin(), report.unstable.end(), i))
+      candidates.push_back(i);
+
+  std::vector<std::vector<int>> falls(n);      // per removed object
+  std::vector<std::vector<int>> direct(n);     // neighbours that fail with it alone gone, others held
+  parallelFor(static_cast<int>(candidates.size()), options.threads, [&](int k) {
+    const int z = candidates[k];
+    std::vector<char> removed(n, 0);
+    removed[z] = 1;
+    for (int u : report.unstable) removed[u] = 1;
+    for (int x : neighbours(solver, scene, z))
+      if (!removed[x] && !solver.canStand({x}, removed)) direct[z].push_back(x);
+    if (options.analysis == SupportAnalysis::kCascade) {
+      std::vector<int> gone = report.unstable;
+      gone.push_back(z);
+      falls[z] = fallingAfterRemoval(solver, scene, gone);
+    }
+  });
+
+  if (options.analysis == SupportAnalysis::kLocal) {
+    // Transitive closure of the direct relation over movable objects.
+    for (int z : candidates) {
+      std::set<int> reached(direct[z].begin(), direct[z].end());
+      std::vector<int> stack(direct[z].begin(), direct[z].end());
+      while (!stack.empty()) {
+        const int x = stack.back();
+        stack.pop_back();
+        for (int y : direct[x])
+          if (y != z && reached.insert(y).second) stack.push_back(y);
+      }
+      falls[z].assign(reached.begin(), reached.end());
+    }
+  }
+
+  report.supports.assign(n, {});
+  for (int z : candidates) {
+    report.supports[z] = falls[z];
+    for (int x : falls[z])
+      report.support.push_back({z, x, std::binary_search(direct[z].begin(), direct[z].end(), x)});
+  }
+  std::sort(report.support.begin(), report.support.end(), [](const SupportRelation& a, const SupportRelation& b) {
+    return std::tie(a.supporter, a.supported) < std::tie(b.supporter, b.supported);
+  });
+  return report;
+}
+
+}  // namespace unpile
