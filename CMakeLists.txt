@@ -53,7 +53,7 @@ unpile_module(io
 
 unpile_module(refine
   SOURCES src/refine/refine.cpp src/refine/search_state.cpp src/refine/astar.cpp src/refine/dls.cpp
-          src/refine/slp.cpp src/refine/perturb.cpp
+          src/refine/slp.cpp src/refine/settle.cpp src/refine/perturb.cpp
   PUBLIC unpile::scene
   PRIVATE PkgConfig::CLP)
 

@@ -82,13 +82,17 @@ Action addRun(CLI::App& app) {
   auto scene = std::make_shared<std::string>();
   auto out = std::make_shared<std::string>();
   auto flags = std::make_shared<AnalysisFlags>();
+  auto no_settle = std::make_shared<bool>(false);
   app.add_option("scene", *scene, "scene file of detected objects, or - for stdin")->required();
+  app.add_flag("--no-settle", *no_settle, "do not lower floating objects onto their supports after refining");
   app.add_option("--out", *out, "also write the whole report (refined scene, analysis, plan) as JSON here");
   addAnalysisOptions(app, *flags);
   return [=] {
     const SceneDocument doc = readScene(*scene);
     const AnalysisOptions options = resolved(*flags);
-    const RefineResult refined = refine(doc.scene);
+    RefineOptions refine_options;
+    refine_options.settle = !*no_settle;
+    const RefineResult refined = refine(doc.scene, refine_options);
     const Scene consistent = applyTranslations(doc.scene, refined.translations);
     const SceneAnalysis analysis = analyzeScene(consistent, options);
     const Plan plan = planUnloading(consistent, options);

@@ -30,7 +30,7 @@ std::string format(const char* fmt, auto... args) {
 }  // namespace
 
 nlohmann::json refinementJson(const RefineResult& r) {
-  return {{"success", r.success},
+  nlohmann::json out = {{"success", r.success},
           {"method", toString(r.method)},
           {"nodes", r.nodes},
           {"seconds", r.seconds},
@@ -38,6 +38,8 @@ nlohmann::json refinementJson(const RefineResult& r) {
           {"initial_overlaps", r.initial_overlaps},
           {"remaining_overlaps", r.remaining_overlaps},
           {"remaining_depth", r.remaining_depth}};
+  if (r.settle_lps > 0) out["settle_lps"] = r.settle_lps;
+  return out;
 }
 
 nlohmann::json analysisJson(const SceneDocument& doc, const SceneAnalysis& a) {

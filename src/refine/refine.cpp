@@ -39,6 +39,7 @@ RefineResult refine(const Scene& scene, const RefineOptions& options) {
     case RefineMethod::kSlp: outcome = refine_detail::sequentialLinearProgramming(scene, options); break;
   }
   RefineResult result;
+  if (options.settle) result.settle_lps = refine_detail::settleDown(scene, outcome.translations);
   result.seconds = std::chrono::duration<double>(Clock::now() - start).count();
   result.method = options.method;
   result.nodes = outcome.nodes;

@@ -14,4 +14,8 @@ SearchOutcome aStarSearch(const Scene& scene, const RefineOptions& options);
 SearchOutcome depthLimitedSearch(const Scene& scene, const RefineOptions& options);
 SearchOutcome sequentialLinearProgramming(const Scene& scene, const RefineOptions& options);
 
+// Lowers every movable object straight down until it rests on something, without
+// creating overlaps; returns the LPs solved.
+int settleDown(const Scene& scene, std::vector<Vec3>& translations);
+
 }  // namespace unpile::refine_detail

@@ -31,12 +31,16 @@ struct RefineOptions {
   int max_depth = 1000;          // depth limit of DLS (thesis §4.3)
   double position_quantum = 1e-9;  // m, grid of the visited set (well below kOverlapTolerance)
   int max_iterations = 60;       // linear programs solved by kSlp
+  // Afterwards, lower every movable object straight down until it rests on
+  // something (closes the gaps that detection noise leaves under objects).
+  bool settle = false;
 };
 
 struct RefineResult {
   bool success = false;          // no pair deeper than kOverlapTolerance remains
   RefineMethod method = RefineMethod::kSlp;
   int nodes = 0;                 // states expanded (A*, DLS) or LPs solved (SLP)
+  int settle_lps = 0;            // LPs of the settling step, if asked for
   double seconds = 0.0;
   std::vector<Vec3> translations;  // per object, world frame; zero for static ones
   double total_translation = 0.0;  // sum of |translation|, metres
