@@ -153,8 +153,16 @@ using Path = std::vector<Step>;
 
 std::string pathString(Path::const_iterator begin, Path::const_iterator end) {
   std::string s;
-  for (auto it = begin; it != end; ++it)
-    s += it->is_index ? "[" + std::to_string(it->index) + "]" : (s.empty() ? "" : ".") + it->key;
+  for (auto it = begin; it != end; ++it) {
+    if (it->is_index) {
+      s += '[';
+      s += std::to_string(it->index);
+      s += ']';
+    } else {
+      if (!s.empty()) s += '.';
+      s += it->key;
+    }
+  }
   return s;
 }
 

@@ -172,15 +172,19 @@ void expectNames(const std::string& message, const std::string& file, const std:
                  const std::string& field, const std::string& problem) {
   EXPECT_EQ(message.find('\n'), std::string::npos) << "not one line: " << message;
   EXPECT_EQ(message.rfind(file + ": ", 0), 0u) << "does not start with the file name: " << message;
-  if (object.empty())
+  if (object.empty()) {
     EXPECT_EQ(message.find("object '"), std::string::npos) << message;
-  else
+  } else {
     EXPECT_NE(message.find("object '" + object + "'"), std::string::npos) << message;
-  if (field.empty())
+  }
+  if (field.empty()) {
     EXPECT_EQ(message.find("field '"), std::string::npos) << message;
-  else
+  } else {
     EXPECT_NE(message.find("field '" + field + "'"), std::string::npos) << message;
-  if (!problem.empty()) EXPECT_NE(message.find(problem), std::string::npos) << message;
+  }
+  if (!problem.empty()) {
+    EXPECT_NE(message.find(problem), std::string::npos) << message;
+  }
 }
 
 TEST_F(SceneErrors, EveryKindOfBadInputNamesFileObjectAndField) {

@@ -33,10 +33,10 @@ Mat3 rotZ(double a) { return Eigen::AngleAxisd(a, Vec3::UnitZ()).toRotationMatri
 Mat3 rotY(double a) { return Eigen::AngleAxisd(a, Vec3::UnitY()).toRotationMatrix(); }
 Mat3 rotX(double a) { return Eigen::AngleAxisd(a, Vec3::UnitX()).toRotationMatrix(); }
 
-void expectNear(const Vec3& a, const Vec3& b, double tol = 1e-12) {
-  EXPECT_LE((a - b).norm(), tol) << "got [" << a.transpose() << "], want [" << b.transpose() << "]";
-}
-void expectNear(const Mat3& a, const Mat3& b, double tol = 1e-12) {
+template <class A, class B>
+void expectNear(const Eigen::MatrixBase<A>& a_expr, const Eigen::MatrixBase<B>& b_expr, double tol = 1e-12) {
+  const auto a = a_expr.eval();
+  const auto b = b_expr.eval();
   EXPECT_LE((a - b).norm(), tol) << "got\n" << a << "\nwant\n" << b;
 }
 

@@ -1,0 +1,2 @@
+add_executable(safest_object safest_object.cpp)
+target_link_libraries(safest_object PRIVATE unpile)
