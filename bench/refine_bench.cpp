@@ -5,21 +5,28 @@
 // detection noise (sigma 0.05 m per translation component, 5 degrees per Euler
 // angle, fixed seeds); every method refines the *same* noisy piles with the thesis'
 // limits (5000 visited nodes, DLS depth 1000). Per (method, N) the study reports
-// the success rate, mean time, mean pose error reduction (PER, eq. 4.3), mean
-// total translation and mean number of initial inter-penetrations, as benchmark
-// counters of the `Study/<method>/<N>` entries and as a markdown table printed
-// after all benchmarks ran. `Refine/<method>` times one refinement of one
-// 50-box pile per method.
+// the success rate, mean and worst time, mean pose error reduction (PER, eq. 4.3),
+// on how many piles PER is at least DLS's, mean total translation and mean number
+// of initial inter-penetrations, as counters of the `Study/<method>/<N>`
+// benchmarks and as a markdown table printed after all benchmarks ran.
+// `slp+settle` is the default method followed by the settling step
+// (RefineOptions::settle), an extra row that is not in the thesis.
+// `Refine/<method>/50` times one refinement of one 50-box pile per method.
 //
-//   build-refine/bin/refine_bench                       # study + single-refine timings
-//   build-refine/bin/refine_bench --benchmark_filter=Study/slp   # one method's rows
+//   build-refine/bin/refine_bench                                   # everything
+//   build-refine/bin/refine_bench --benchmark_filter='Study/(dls|slp)/'  # some rows
+//   build-refine/bin/refine_bench --benchmark_filter=Study --sigma_r_deg=0  # translation noise only
+// --samples=K, --sigma_t=M and --sigma_r_deg=D change the study for diagnostics.
 #include <unpile/refine/perturb.hpp>
 #include <unpile/refine/refine.hpp>
 #include <unpile/scene/stacked_pile.hpp>
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <map>
 #include <string>
 #include <utility>
@@ -29,25 +36,43 @@ namespace {
 
 using unpile::RefineMethod;
 
-constexpr int kSamples = 40;
 constexpr int kSizes[] = {10, 20, 30, 40, 50};
-constexpr RefineMethod kMethods[] = {RefineMethod::kAStar, RefineMethod::kDls, RefineMethod::kSlp};
+
+struct Variant {
+  const char* name;
+  RefineMethod method;
+  bool settle;
+};
+constexpr Variant kVariants[] = {{"astar", RefineMethod::kAStar, false},
+                                 {"dls", RefineMethod::kDls, false},
+                                 {"slp", RefineMethod::kSlp, false},
+                                 {"slp+settle", RefineMethod::kSlp, true}};
+constexpr int kDlsVariant = 1;
+constexpr int kTimedVariants = 3;  // Refine/<method>/50 for the three methods
+
+struct StudySettings {
+  int samples = 40;
+  double sigma_translation = 0.05;  // m
+  double sigma_rotation_deg = 5.0;
+};
+StudySettings settings;
 
 struct Sample {
   unpile::Scene truth;
   unpile::Scene noisy;
 };
 
-// Pile k of size N: layout seed 1000 N + k, noise seed 7919 + k. Built once, shared
-// by every method.
+// Pile k of size N: layout seed 1000 N + k, noise seed 7919 + k. Built once and
+// shared by every method.
 const std::vector<Sample>& samples(int boxes) {
   static std::map<int, std::vector<Sample>> cache;
   auto [it, inserted] = cache.try_emplace(boxes);
   if (inserted) {
-    for (int k = 0; k < kSamples; ++k) {
+    for (int k = 0; k < settings.samples; ++k) {
       Sample s;
       s.truth = unpile::stackedBoxPile({.boxes = boxes, .seed = static_cast<std::uint64_t>(1000 * boxes + k)});
-      s.noisy = unpile::perturb(s.truth, {.sigma_translation = 0.05, .sigma_rotation_deg = 5.0,
+      s.noisy = unpile::perturb(s.truth, {.sigma_translation = settings.sigma_translation,
+                                          .sigma_rotation_deg = settings.sigma_rotation_deg,
                                           .seed = static_cast<std::uint64_t>(7919 + k)});
       it->second.push_back(std::move(s));
     }
@@ -55,11 +80,12 @@ const std::vector<Sample>& samples(int boxes) {
   return it->second;
 }
 
-unpile::RefineOptions thesisLimits(RefineMethod method) {
+unpile::RefineOptions thesisLimits(const Variant& variant) {
   unpile::RefineOptions options;
-  options.method = method;
+  options.method = variant.method;
   options.max_nodes = 5000;
   options.max_depth = 1000;
+  options.settle = variant.settle;
   return options;
 }
 
@@ -69,17 +95,18 @@ struct Row {
   double per = 0.0, per_success = 0.0;  // summed PER over all runs / over successful runs
   double translation = 0.0, overlaps = 0.0, nodes = 0.0;
   double ipe = 0.0, rpe = 0.0;
+  std::vector<double> per_of_sample;  // to compare methods pile by pile
 };
 
-std::map<std::pair<RefineMethod, int>, Row>& rows() {
-  static std::map<std::pair<RefineMethod, int>, Row> table;
+std::map<std::pair<int, int>, Row>& rows() {  // (variant, N)
+  static std::map<std::pair<int, int>, Row> table;
   return table;
 }
 
-Row study(RefineMethod method, int boxes) {
+Row study(const Variant& variant, int boxes) {
   Row row;
   for (const Sample& s : samples(boxes)) {
-    const unpile::RefineResult r = unpile::refine(s.noisy, thesisLimits(method));
+    const unpile::RefineResult r = unpile::refine(s.noisy, thesisLimits(variant));
     const unpile::PoseError e =
         unpile::poseError(unpile::applyTranslations(s.noisy, r.translations), s.truth, s.noisy);
     ++row.runs;
@@ -93,14 +120,16 @@ Row study(RefineMethod method, int boxes) {
     row.nodes += r.nodes;
     row.ipe += e.ipe;
     row.rpe += e.rpe;
+    row.per_of_sample.push_back(e.per);
   }
   return row;
 }
 
-void BM_Study(benchmark::State& state, RefineMethod method, int boxes) {
+void BM_Study(benchmark::State& state, int variant, int boxes) {
+  samples(boxes);  // built outside the timing of the first row
   Row row;
-  for (auto _ : state) row = study(method, boxes);
-  rows()[{method, boxes}] = row;
+  for (auto _ : state) row = study(kVariants[variant], boxes);
+  rows()[{variant, boxes}] = row;
   const double n = row.runs;
   state.counters["success_pct"] = 100.0 * row.successes / n;
   state.counters["mean_s"] = row.seconds / n;
@@ -111,9 +140,9 @@ void BM_Study(benchmark::State& state, RefineMethod method, int boxes) {
   state.counters["mean_nodes"] = row.nodes / n;
 }
 
-void BM_Refine(benchmark::State& state, RefineMethod method) {
+void BM_Refine(benchmark::State& state, int variant) {
   const Sample& s = samples(50).front();
-  const unpile::RefineOptions options = thesisLimits(method);
+  const unpile::RefineOptions options = thesisLimits(kVariants[variant]);
   unpile::RefineResult r;
   for (auto _ : state) {
     r = unpile::refine(s.noisy, options);
@@ -125,36 +154,65 @@ void BM_Refine(benchmark::State& state, RefineMethod method) {
 }
 
 void registerBenchmarks() {
-  for (RefineMethod method : kMethods)
+  for (int v = 0; v < static_cast<int>(std::size(kVariants)); ++v)
     for (int boxes : kSizes)
-      benchmark::RegisterBenchmark(("Study/" + unpile::toString(method) + "/" + std::to_string(boxes)).c_str(),
-                                   BM_Study, method, boxes)
+      benchmark::RegisterBenchmark(("Study/" + std::string(kVariants[v].name) + "/" + std::to_string(boxes)).c_str(),
+                                   BM_Study, v, boxes)
           ->Iterations(1)
           ->Unit(benchmark::kSecond);
-  for (RefineMethod method : kMethods)
-    benchmark::RegisterBenchmark(("Refine/" + unpile::toString(method) + "/50").c_str(), BM_Refine, method)
+  for (int v = 0; v < kTimedVariants; ++v)
+    benchmark::RegisterBenchmark(("Refine/" + std::string(kVariants[v].name) + "/50").c_str(), BM_Refine, v)
         ->Unit(benchmark::kMillisecond);
 }
 
 void printTable() {
   if (rows().empty()) return;
-  std::printf("\n| method | N | success | mean time (s) | max time (s) | mean PER (%%) | mean PER, solved (%%) "
-              "| mean total translation (m) | mean initial overlaps | mean nodes |\n");
-  std::printf("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+  std::printf("\n%d piles per N, sigma %.3g m / %.3g deg, limits 5000 nodes / depth 1000\n\n", settings.samples,
+              settings.sigma_translation, settings.sigma_rotation_deg);
+  std::printf("| method | N | success | mean time (s) | max time (s) | mean PER (%%) | mean PER, solved (%%) "
+              "| piles with PER >= DLS | mean IPE (m) | mean total translation (m) | mean initial overlaps "
+              "| mean nodes |\n");
+  std::printf("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
   for (const auto& [key, row] : rows()) {
+    const auto [variant, boxes] = key;
     const double n = row.runs;
-    char solved[32] = "–";
+    char solved[32] = "-";
     if (row.successes > 0) std::snprintf(solved, sizeof solved, "%.1f", row.per_success / row.successes);
-    std::printf("| %s | %d | %.1f%% | %.4f | %.4f | %.1f | %s | %.3f | %.1f | %.0f |\n",
-                unpile::toString(key.first).c_str(), key.second, 100.0 * row.successes / n, row.seconds / n,
-                row.max_seconds, row.per / n, solved, row.translation / n, row.overlaps / n, row.nodes / n);
+    char versus[32] = "-";
+    const auto dls = rows().find({kDlsVariant, boxes});
+    if (variant != kDlsVariant && dls != rows().end()) {
+      int at_least = 0;
+      for (size_t k = 0; k < row.per_of_sample.size(); ++k)
+        at_least += row.per_of_sample[k] >= dls->second.per_of_sample[k];
+      std::snprintf(versus, sizeof versus, "%d/%d", at_least, row.runs);
+    }
+    std::printf("| %s | %d | %.1f%% | %.4f | %.4f | %.1f | %s | %s | %.3f | %.3f | %.1f | %.0f |\n",
+                kVariants[variant].name, boxes, 100.0 * row.successes / n, row.seconds / n, row.max_seconds,
+                row.per / n, solved, versus, row.ipe / n, row.translation / n, row.overlaps / n, row.nodes / n);
   }
   std::fflush(stdout);
+}
+
+// Takes --name=value off the command line before Google Benchmark sees it.
+bool takeFlag(int& argc, char** argv, const char* name, double& value) {
+  const size_t length = std::strlen(name);
+  for (int i = 1; i < argc; ++i) {
+    if (std::strncmp(argv[i], name, length) != 0 || argv[i][length] != '=') continue;
+    value = std::atof(argv[i] + length + 1);
+    std::copy(argv + i + 1, argv + argc, argv + i);
+    --argc;
+    return true;
+  }
+  return false;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
+  double sample_count = settings.samples;
+  if (takeFlag(argc, argv, "--samples", sample_count)) settings.samples = std::max(1, static_cast<int>(sample_count));
+  takeFlag(argc, argv, "--sigma_t", settings.sigma_translation);
+  takeFlag(argc, argv, "--sigma_r_deg", settings.sigma_rotation_deg);
   registerBenchmarks();
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;

@@ -32,58 +32,83 @@ int highest(const Scene& scene, const std::vector<int>& candidates) {
 Plan planUnloading(const Scene& scene, const AnalysisOptions& options) {
   Plan plan;
   std::vector<char> removed(scene.objects.size(), 0);
-  int in_hand = -1;  // held by the second arm: taken next
+  int in_hand = -1;  // held in place by the second arm (original index), until it can be taken
   while (true) {
     std::vector<int> original;
     const Scene rest = remaining(scene, removed, original);
     if (rest.movableCount() == 0) break;
-    const SceneAnalysis analysis = analyzeScene(rest, options);
-    const std::vector<Contact>& contacts = analysis.contacts;
-    const SupportReport& report = analysis.support;
-    const Decision& decision = analysis.decision;
     auto local = [&](int index) {
       return static_cast<int>(std::find(original.begin(), original.end(), index) - original.begin());
+    };
+    auto toOriginal = [&](std::vector<int> objects) {
+      for (int& x : objects) x = original[x];
+      return objects;
     };
 
     PlanStep step;
     if (in_hand >= 0) {
-      step.object = in_hand;
-      step.cost = static_cast<int>(report.supports[local(in_hand)].size());
-      in_hand = -1;
-    } else if (report.supports[decision.safest.front()].empty()) {
-      const int pick = highest(rest, decision.safest);
-      step.object = original[pick];
-    } else {
-      // Nothing is free: find a removal that is safe while one object is held.
+      // Take the held object as soon as that moves nothing; until then, remove
+      // whatever is safe while it stays held.
+      const std::vector<Contact> contacts = findContacts(rest, options.contacts);
       const EquilibriumSolver solver(rest, contacts, options.support.statics);
-      std::vector<int> order(decision.objects.size());
-      std::iota(order.begin(), order.end(), 0);
-      std::stable_sort(order.begin(), order.end(),
-                       [&](int a, int b) { return decision.objects[a].cost < decision.objects[b].cost; });
-      bool found = false;
-      for (int k : order) {
-        const ObjectDecision& candidate = decision.objects[k];
-        for (int held : candidate.supports) {
-          if (fallingAfterRemoval(solver, rest, {candidate.object}, {held}).empty()) {
-            step.object = original[candidate.object];
-            step.cost = candidate.cost;
-            step.hold = original[held];
-            in_hand = original[held];
-            found = true;
-            break;
-          }
+      const int held = local(in_hand);
+      std::vector<int> free_while_held;
+      if (fallingAfterRemoval(solver, rest, {held}).empty()) {
+        step.object = in_hand;
+        in_hand = -1;
+      } else {
+        for (int z = 0; z < static_cast<int>(rest.objects.size()); ++z)
+          if (!rest.objects[z].is_static && z != held && fallingAfterRemoval(solver, rest, {z}, {held}).empty())
+            free_while_held.push_back(z);
+        if (free_while_held.empty()) {
+          step.object = in_hand;
+          step.moved = toOriginal(fallingAfterRemoval(solver, rest, {held}));
+          step.cost = static_cast<int>(step.moved.size());
+          plan.steps.push_back(step);
+          plan.note = "nothing more can be taken while " + scene.objects[in_hand].id +
+                      " is held, and releasing it moves " + std::to_string(step.moved.size()) +
+                      " objects; the plan stops here";
+          return plan;
         }
-        if (found) break;
+        const int pick = highest(rest, free_while_held);
+        step.object = original[pick];
+        step.cost = static_cast<int>(fallingAfterRemoval(solver, rest, {pick}).size());  // without the second arm
+        step.hold = in_hand;
       }
-      if (!found) {
-        const ObjectDecision& least = decision.objects[order.front()];
-        step.object = original[least.object];
-        step.cost = least.cost;
-        for (int x : least.supports) step.moved.push_back(original[x]);
-        plan.steps.push_back(step);
-        plan.note = "no removal is safe, even with one object held: removing " + scene.objects[step.object].id +
-                    " moves " + std::to_string(step.moved.size()) + " objects; the plan stops here";
-        return plan;
+    } else {
+      const SceneAnalysis analysis = analyzeScene(rest, options);
+      const Decision& decision = analysis.decision;
+      if (analysis.support.supports[decision.safest.front()].empty()) {
+        step.object = original[highest(rest, decision.safest)];
+      } else {
+        // Nothing is free: find a removal that is safe while a second arm holds
+        // one of the objects it supports.
+        const EquilibriumSolver solver(rest, analysis.contacts, options.support.statics);
+        std::vector<int> order(decision.objects.size());
+        std::iota(order.begin(), order.end(), 0);
+        std::stable_sort(order.begin(), order.end(),
+                         [&](int a, int b) { return decision.objects[a].cost < decision.objects[b].cost; });
+        for (int k : order) {
+          const ObjectDecision& candidate = decision.objects[k];
+          for (int held : candidate.supports)
+            if (!step.hold && fallingAfterRemoval(solver, rest, {candidate.object}, {held}).empty()) {
+              step.object = original[candidate.object];
+              step.cost = candidate.cost;
+              step.hold = original[held];
+              in_hand = original[held];
+            }
+          if (step.hold) break;
+        }
+        if (!step.hold) {
+          const ObjectDecision& least = decision.objects[order.front()];
+          step.object = original[least.object];
+          step.cost = least.cost;
+          step.moved = toOriginal(least.supports);
+          plan.steps.push_back(step);
+          plan.note = "no removal is safe, even with one object held: removing " + scene.objects[step.object].id +
+                      " moves " + std::to_string(step.moved.size()) + " objects; the plan stops here";
+          return plan;
+        }
       }
     }
     removed[step.object] = 1;

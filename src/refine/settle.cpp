@@ -4,7 +4,9 @@
 // floating object cannot be at rest (§5.2.3). Same linear separating-axis
 // constraints as the SLP refinement, with only the vertical translations free:
 //     max  sum_i drop_i   s.t.  n_z (dz_a - dz_b) >= min(depth_n + clearance, 0),
-// repeated with renewed axes until nothing moves.
+// repeated with renewed axes until nothing moves. An object with nothing below it
+// within reach stays where it is: there is nothing to settle onto (a box past the
+// door of a container, or a scene without a floor), and it must not fall forever.
 #include "searches.hpp"
 
 #include <unpile/geometry/broadphase.hpp>
@@ -37,6 +39,7 @@ std::vector<double> largestDrops(const Scene& scene, const std::vector<Vec3>& t)
   }
   std::vector<int> rows, cols;
   std::vector<double> values, row_lo, row_hi;
+  std::vector<char> has_support_below(n, 0);
   for (auto [a, b] : overlappingBoxPairs(boxes, kReach)) {
     if (column[a] < 0 && column[b] < 0) continue;
     for (const ShapePart& pa : scene.objects[a].shape.parts())
@@ -49,12 +52,16 @@ std::vector<double> largestDrops(const Scene& scene, const std::vector<Vec3>& t)
             rows.push_back(row);
             cols.push_back(column[object]);
             values.push_back(sign * p.normal.z());
+            // A positive coefficient limits how far this object can go down: it is the upper one.
+            if (sign * p.normal.z() > 0.0) has_support_below[object] = 1;
           }
         row_lo.push_back(std::min(p.depth + kClearance, 0.0));  // the current point stays feasible
         row_hi.push_back(COIN_DBL_MAX);
       }
   }
-  std::vector<double> col_lo(columns, -kReach), col_hi(columns, 0.0), objective(columns, 1.0);
+  std::vector<double> col_lo(columns, 0.0), col_hi(columns, 0.0), objective(columns, 1.0);
+  for (int i = 0; i < n; ++i)
+    if (column[i] >= 0 && has_support_below[i]) col_lo[column[i]] = -kReach;
   CoinPackedMatrix matrix(true, rows.data(), cols.data(), values.data(), static_cast<CoinBigIndex>(values.size()));
   matrix.setDimensions(static_cast<int>(row_lo.size()), columns);
   ClpSimplex lp;

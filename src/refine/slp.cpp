@@ -9,8 +9,9 @@
 // approximation. Each iteration takes every pair that could meet within the trust
 // region, gives it its current best axis (SAT, all axes), and solves
 //     min  sum_i |t_i|  (polyhedral norm)  +  W * sum of slacks
-// with COIN-OR CLP. The current point stays feasible when the axes are renewed,
-// so once a feasible point is found the displacement never grows; slacks keep the
+// plus two small tie-breaks (kTieBreakWeight, kUpwardWeight), with COIN-OR CLP.
+// The current point stays feasible when the axes are renewed, so once a
+// feasible point is found the displacement never grows; slacks keep the
 // LP feasible when the axes are poor or the pile is wedged, and the trust region
 // grows until they vanish.
 #include "searches.hpp"
@@ -26,23 +27,34 @@
 namespace unpile::refine_detail {
 namespace {
 
-constexpr double kClearance = 1e-8;           // m, kept between separated pairs
+constexpr double kClearance = 1e-8;           // m, left between pairs that overlapped
 constexpr double kSlackWeight = 1e3;          // cost of 1 m of unresolved overlap
 constexpr double kInitialTrustRegion = 0.05;  // m, per axis
 constexpr double kNormWeight = 1.0;           // per metre of polyhedral norm
 constexpr double kTieBreakWeight = 0.25;      // per metre of L1 norm
+// Per metre of upward translation (negative: a reward for moving down). Much
+// smaller than the norm's weight, so it never makes an object move at all; it
+// only chooses among translations of equal norm: resolving a stacked pair by
+// raising the upper object or by lowering the lower one onto its own support
+// costs the same, and objects in a pile rest on what is below them, so the
+// lower of two such configurations is the likelier one.
+constexpr double kUpwardWeight = 0.02;
 constexpr double kMaxTrustRegion = 5.0;       // m, per axis
 constexpr double kConvergence = 1e-7;         // m, change of objective that ends the loop
 
-// max_d d . t over these 26 directions (the cube's faces, edges and corners) is a
+// max_d d . t over the 26 directions of the cube's faces, edges and corners is a
 // norm within 12% of |t| in the worst direction and exact along the axes and
 // diagonals, where the minimum translations of boxes in a container mostly lie.
+// The set is symmetric under sign flips of each coordinate, so the norm equals
+// max_d d . |t| over the 7 directions with non-negative coordinates returned
+// here; the LP applies them to a >= |t| (whose own cost drives it down to |t|),
+// 7 rows per object instead of 26 with the same optimum.
 const Vec3List& normDirections() {
   static const Vec3List directions = [] {
     Vec3List d;
-    for (int x = -1; x <= 1; ++x)
-      for (int y = -1; y <= 1; ++y)
-        for (int z = -1; z <= 1; ++z)
+    for (int x = 0; x <= 1; ++x)
+      for (int y = 0; y <= 1; ++y)
+        for (int z = 0; z <= 1; ++z)
           if (x || y || z) d.push_back(Vec3(x, y, z).normalized());
     return d;
   }();
@@ -104,6 +116,7 @@ LpSolution solveLp(const Scene& scene, const std::vector<Vec3>& current, const s
       col_lo[column[i] + k] = current[i][k] - reach;
       col_hi[column[i] + k] = current[i][k] + reach;
     }
+    objective[column[i] + 2] = kUpwardWeight;  // t_z; z is up in unpile's frame
     for (int k = 3; k < 7; ++k) {
       col_lo[column[i] + k] = 0.0;
       col_hi[column[i] + k] = COIN_DBL_MAX;
@@ -123,10 +136,10 @@ LpSolution solveLp(const Scene& scene, const std::vector<Vec3>& current, const s
     cols.push_back(col);
     values.push_back(value);
   };
-  for (int i = 0; i < n; ++i) {  // d . t_i - u_i <= 0 for every norm direction d
+  for (int i = 0; i < n; ++i) {  // d . a_i - u_i <= 0 for every norm direction d
     if (column[i] < 0) continue;
     for (const Vec3& d : normDirections()) {
-      for (int k = 0; k < 3; ++k) if (d[k] != 0.0) entry(column[i] + k, d[k]);
+      for (int k = 0; k < 3; ++k) if (d[k] != 0.0) entry(column[i] + 4 + k, d[k]);
       entry(column[i] + 3, -1.0);
       row_lo.push_back(-COIN_DBL_MAX);
       row_hi.push_back(0.0);
@@ -142,7 +155,10 @@ LpSolution solveLp(const Scene& scene, const std::vector<Vec3>& current, const s
   }
   for (size_t p = 0; p < pairs.size(); ++p) {  // n . (t_a - t_b) + slack >= depth + n . (t_a - t_b)_now
     const Separation& s = pairs[p];
-    double bound = s.depth + kClearance + s.normal.dot(current[s.a] - current[s.b]);
+    // Overlapping pairs must part by a hair; touching or apart ones must not get
+    // closer than they are, so objects that touch nothing deeply never move.
+    const double allowed = s.depth > kOverlapTolerance ? s.depth + kClearance : std::min(s.depth, 0.0);
+    const double bound = allowed + s.normal.dot(current[s.a] - current[s.b]);
     for (int k = 0; k < 3; ++k) {
       if (column[s.a] >= 0) entry(column[s.a] + k, s.normal[k]);
       if (column[s.b] >= 0) entry(column[s.b] + k, -s.normal[k]);

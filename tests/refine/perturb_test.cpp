@@ -26,7 +26,7 @@ SceneObject box(const std::string& id, const Vec3& centre, bool is_static = fals
 Scene grid(int count) {
   Scene s;
   s.objects.push_back(box("floor", Vec3(0, 0, -1), true));
-  for (int i = 0; i < count; ++i) s.objects.push_back(box("B" + std::to_string(i), Vec3(i % 40, i / 40, 0.15)));
+  for (int i = 0; i < count; ++i) s.objects.push_back(box(std::to_string(i), Vec3(i % 40, i / 40, 0.15)));
   s.objects.push_back(box("wall", Vec3(-5, 0, 0), true));
   return s;
 }

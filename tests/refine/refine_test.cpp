@@ -149,7 +149,7 @@ TEST(RefineFigure42, DepthLimitOfOneActionCannotReachTheGoal) {
 
 TEST(Refine, SceneWithoutOverlapsIsLeftAlone) {
   Scene scene = figure42();
-  scene.objects[2].X_WO.translation().x() = 1.5;  // B just clear of A and C
+  scene.objects[2].X_WO.translation().y() = 1.0;  // B beside A and C, touching neither
   for (RefineMethod method : kAllMethods) {
     SCOPED_TRACE(toString(method));
     const RefineResult r = refine(scene, withMethod(method));
@@ -174,7 +174,9 @@ TEST(RefinePiles, SuccessMeansNoPairDeeperThanAMicrometre) {
         if (method == RefineMethod::kAStar) options.max_nodes = 300;  // keeps the test quick
         const RefineResult r = refine(scene, options);
         expectStaticUnmoved(scene, r);
-        if (method == RefineMethod::kSlp) EXPECT_TRUE(r.success);
+        if (method == RefineMethod::kSlp) {
+          EXPECT_TRUE(r.success);
+        }
         if (r.success) {
           EXPECT_LE(deepestPair(scene, r.translations), 1e-6);
           EXPECT_EQ(r.remaining_overlaps, 0);
@@ -206,7 +208,9 @@ TEST(RefinePiles, StaticObjectsNeverMoveEvenWhenTheyOverlap) {
     const RefineResult r = refine(scene, withMethod(method));
     expectStaticUnmoved(scene, r);
     EXPECT_EQ(r.translations[wall], Vec3::Zero());
-    if (r.success) EXPECT_LE(deepestPair(scene, r.translations), 1e-6);
+    if (r.success) {
+      EXPECT_LE(deepestPair(scene, r.translations), 1e-6);
+    }
   }
   // refine() takes the scene by const reference and leaves it as it was.
   for (size_t i = 0; i < scene.objects.size(); ++i)
@@ -229,8 +233,7 @@ TEST(RefineLimits, NodeLimitIsRespected) {
       EXPECT_LE(r.nodes, method == RefineMethod::kSlp ? 1 : 10);
       EXPECT_GE(r.nodes, 1);
       expectStaticUnmoved(scene, r);
-      if (!r.success) EXPECT_GT(r.remaining_overlaps, 0);
-      else EXPECT_EQ(r.remaining_overlaps, 0);
+      EXPECT_EQ(r.remaining_overlaps > 0, !r.success);
       EXPECT_LE(r.remaining_depth, initial_depth + 1e-12);
       EXPECT_NEAR(r.remaining_depth, totalDepth(scene, r.translations), 1e-12);
     }
@@ -265,7 +268,9 @@ TEST(RefineLimits, DepthLimitedSearchWithSmallLimitsDoesNotCrash) {
     EXPECT_LE(r.remaining_depth, initial_depth);
     EXPECT_LE(r.nodes, options.max_nodes);
     expectStaticUnmoved(scene, r);
-    if (depth == 0) EXPECT_EQ(r.total_translation, 0.0);
+    if (depth == 0) {
+      EXPECT_EQ(r.total_translation, 0.0);
+    }
   }
 }
 

@@ -39,9 +39,9 @@ SceneAnalysis analyzeScene(const Scene& scene, const AnalysisOptions& options = 
 
 struct PlanStep {
   int object = 0;                 // index in the original scene
-  int cost = 0;
-  std::optional<int> hold;        // keep this one in place with a second arm meanwhile
-  std::vector<int> moved;         // objects expected to move (a forced, unsafe removal)
+  int cost = 0;                   // objects it supports (without a second arm)
+  std::optional<int> hold;        // a second arm holds this one in place during the step
+  std::vector<int> moved;         // objects expected to move (the last step of a plan that stops)
 };
 
 struct Plan {
@@ -51,9 +51,10 @@ struct Plan {
 };
 
 // Repeatedly remove the safest object (the highest of equal cost) and analyse
-// again. When every removal moves something, look for a pair: remove one while a
-// second arm holds the other, then take the held one. If none exists, the plan
-// stops and says which objects would move.
+// again. When every removal moves something, a second arm holds an object that
+// the removal would move; while it is held, objects that are safe to take with it
+// held are taken, and the held one is taken as soon as that moves nothing. If no
+// such pair exists, the plan stops and says which objects would move.
 Plan planUnloading(const Scene& scene, const AnalysisOptions& options = {});
 
 }  // namespace unpile
