@@ -6,7 +6,7 @@ set -euo pipefail
 packages=(
   build-essential cmake pkg-config
   libeigen3-dev nlohmann-json3-dev libcli11-dev libqhull-dev
-  coinor-libclp-dev libbullet-dev libtbb-dev
+  coinor-libclp-dev libbullet-dev libtbb-dev libembree-dev
   libgtest-dev libbenchmark-dev
 )
 
