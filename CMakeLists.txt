@@ -22,6 +22,8 @@ pkg_check_modules(CLP REQUIRED IMPORTED_TARGET clp)
 # Bullet's double-precision build, used as an independent reference in tests and benchmarks.
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 find_package(Threads REQUIRED)
+# Ray casting for simulated range scans (Debian libembree-dev 3.13).
+find_package(embree 3 REQUIRED)
 
 # One target per module: core <- geometry <- scene <- {io, refine, contacts};
 # contacts <- statics <- decision.
@@ -70,9 +72,23 @@ unpile_module(decision
   SOURCES src/decision/decision.cpp src/decision/plan.cpp
   PUBLIC unpile::statics)
 
+# Simulated range scans (thesis Table 3.1 sensors) by ray casting with Embree 3.
+unpile_module(sensing
+  SOURCES src/sensing/sensor.cpp src/sensing/scan.cpp src/sensing/cloud_io.cpp
+  PUBLIC unpile::scene
+  PRIVATE embree Threads::Threads)
+
+# Physics-settled piles, removal ground truth and agreement (Bullet, double build, margin 0).
+unpile_module(simulation
+  SOURCES src/simulation/physics_world.cpp src/simulation/generate.cpp src/simulation/oracle.cpp
+          src/simulation/agreement.cpp src/simulation/dataset.cpp
+  PUBLIC unpile::decision unpile::io
+  PRIVATE PkgConfig::BULLET Threads::Threads)
+
 add_library(unpile INTERFACE)
 target_link_libraries(unpile INTERFACE unpile::geometry unpile::scene unpile::io unpile::refine
-                                       unpile::contacts unpile::statics unpile::decision)
+                                       unpile::contacts unpile::statics unpile::decision unpile::sensing
+                                       unpile::simulation)
 
 add_subdirectory(apps/unpile)
 
@@ -86,3 +102,5 @@ endif()
 
 add_executable(make_stacked_pile tools/make_stacked_pile.cpp)
 target_link_libraries(make_stacked_pile PRIVATE unpile CLI11::CLI11)
+
+add_subdirectory(examples)

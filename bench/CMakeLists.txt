@@ -7,3 +7,11 @@ target_link_libraries(sat_bench PRIVATE unpile::geometry PkgConfig::BULLET bench
 # Pose refinement study: thesis Table 4.1 / Figs. 4.6-4.7 on stacked piles (docs/benchmarks.md).
 add_executable(refine_bench refine_bench.cpp)
 target_link_libraries(refine_bench PRIVATE unpile::refine unpile::io benchmark::benchmark)
+
+# Support analysis study: thesis Table 5.4 / Fig. 5.12 on stacked piles of every kind (docs/benchmarks.md).
+add_executable(analysis_bench analysis_bench.cpp)
+target_link_libraries(analysis_bench PRIVATE unpile::decision unpile::io benchmark::benchmark)
+
+# Simulation: generating and settling piles; oracle time per removal next to analyze's (docs/benchmarks.md).
+add_executable(simulation_bench simulation_bench.cpp)
+target_link_libraries(simulation_bench PRIVATE unpile::simulation benchmark::benchmark_main)

@@ -4,11 +4,14 @@
 //
 //   BM_Sat/<set>      one SAT query per iteration (Time = ns per query)
 //   BM_Epa/<set>      one Bullet query per iteration on the same pairs
-//   BM_Compare/<set>  both over all 1024 pairs per iteration, interleaved, with
-//                     counters sat_ns, epa_ns (per query) and epa_over_sat (> 1: SAT faster)
+//   BM_Compare/<set>  both over all 1024 pairs per iteration, one after the other,
+//                     with counters sat_ns, epa_ns (thread CPU time per query) and
+//                     epa_over_sat (> 1: SAT faster)
 //
 // Sets: overlapping box-box, cylinder-cylinder, barrel-barrel (36-gons) and
-// box-cylinder; separated box-box and barrel-barrel (early exit; Bullet stops after GJK).
+// box-cylinder, placed at random (often deep) and again at shallow depths of at
+// most 2 cm (as in pose refinement); separated box-box and barrel-barrel
+// (early exit; Bullet stops after GJK).
 // Bullet's boxes are btBoxShape (its fastest box support); the 36-gons are
 // btConvexHullShape of exactly our vertices. Results: docs/benchmarks.md.
 #include <unpile/geometry/sat.hpp>
@@ -18,8 +21,8 @@
 #include <BulletCollision/NarrowPhaseCollision/btGjkEpa2.h>
 #include <benchmark/benchmark.h>
 
-#include <chrono>
 #include <cmath>
+#include <ctime>
 #include <cstdint>
 #include <memory>
 #include <numbers>
@@ -126,12 +129,19 @@ std::vector<Body> makeBodies(Kind kind, Random& random, int n) {
   return bodies;
 }
 
-// 1024 pose pairs drawn from 16 random shapes of each kind, all overlapping or all apart.
-PairSet makeSet(Kind kind_A, Kind kind_B, bool overlapping, std::uint64_t seed) {
+enum class Placement {
+  kOverlapping,  // B's centre uniform in a ball about A's of 0.9 x (sum of circumradii): often deep
+  kShallow,      // then A moved back along the MTV to a depth uniform in (0, 2 cm], as in pose refinement
+  kApart,        // apart, with overlapping bounding boxes (no trivial AABB reject)
+};
+
+// 1024 pose pairs drawn from 16 random shapes of each kind.
+PairSet makeSet(Kind kind_A, Kind kind_B, Placement placement, std::uint64_t seed) {
   Random random(seed);
   PairSet set;
   set.bodies_A = makeBodies(kind_A, random, 16);
   set.bodies_B = makeBodies(kind_B, random, 16);
+  const bool overlapping = placement != Placement::kApart;
   while (static_cast<int>(set.pairs.size()) < kPairs) {
     const Body& a = set.bodies_A[random.index(16)];
     const Body& b = set.bodies_B[random.index(16)];
@@ -141,22 +151,35 @@ PairSet makeSet(Kind kind_A, Kind kind_B, bool overlapping, std::uint64_t seed) 
     X_WA.translation() = random.inBall(1.0);
     const double reach = a.radius + b.radius;
     X_WB.translation() = X_WA.translation() + random.inBall(overlapping ? 0.9 * reach : 1.5 * reach);
-    // Separated pairs: apart, but with overlapping bounding boxes (no trivial AABB reject).
     const Penetration p = penetration(a.hull, X_WA, b.hull, X_WB);
     if (p.overlapping() != overlapping) continue;
     if (!overlapping && !a.hull.aabb(X_WA).overlaps(b.hull.aabb(X_WB))) continue;
+    if (placement == Placement::kShallow) {
+      // Moving A by t along the MTV lowers the depth by exactly t.
+      const double target = 0.02 * (1.0 - random.uniform());
+      if (p.depth < target) continue;
+      X_WA.translation() += (p.depth - target) * p.normal;
+    }
     const Vec3 g = X_WA.linear().transpose() * (X_WB.translation() - X_WA.translation());
     set.pairs.push_back({&a, &b, X_WA, X_WB, toBullet(X_WA), toBullet(X_WB), btVector3(g.x(), g.y(), g.z())});
   }
   return set;
 }
 
-const PairSet& boxBox() { static const PairSet s = makeSet(Kind::kBox, Kind::kBox, true, 1); return s; }
-const PairSet& cylCyl() { static const PairSet s = makeSet(Kind::kCylinder, Kind::kCylinder, true, 2); return s; }
-const PairSet& barrelBarrel() { static const PairSet s = makeSet(Kind::kBarrel, Kind::kBarrel, true, 3); return s; }
-const PairSet& boxCyl() { static const PairSet s = makeSet(Kind::kBox, Kind::kCylinder, true, 4); return s; }
-const PairSet& boxBoxApart() { static const PairSet s = makeSet(Kind::kBox, Kind::kBox, false, 5); return s; }
-const PairSet& barrelBarrelApart() { static const PairSet s = makeSet(Kind::kBarrel, Kind::kBarrel, false, 6); return s; }
+#define UNPILE_PAIR_SET(name, kind_A, kind_B, placement, seed) \
+  const PairSet& name() {                                      \
+    static const PairSet s = makeSet(kind_A, kind_B, placement, seed); \
+    return s;                                                  \
+  }
+UNPILE_PAIR_SET(boxBox, Kind::kBox, Kind::kBox, Placement::kOverlapping, 1)
+UNPILE_PAIR_SET(cylCyl, Kind::kCylinder, Kind::kCylinder, Placement::kOverlapping, 2)
+UNPILE_PAIR_SET(barrelBarrel, Kind::kBarrel, Kind::kBarrel, Placement::kOverlapping, 3)
+UNPILE_PAIR_SET(boxCyl, Kind::kBox, Kind::kCylinder, Placement::kOverlapping, 4)
+UNPILE_PAIR_SET(boxBoxShallow, Kind::kBox, Kind::kBox, Placement::kShallow, 7)
+UNPILE_PAIR_SET(cylCylShallow, Kind::kCylinder, Kind::kCylinder, Placement::kShallow, 8)
+UNPILE_PAIR_SET(barrelBarrelShallow, Kind::kBarrel, Kind::kBarrel, Placement::kShallow, 9)
+UNPILE_PAIR_SET(boxBoxApart, Kind::kBox, Kind::kBox, Placement::kApart, 5)
+UNPILE_PAIR_SET(barrelBarrelApart, Kind::kBarrel, Kind::kBarrel, Placement::kApart, 6)
 
 inline double sat(const Pair& p) { return penetration(p.a->hull, p.X_WA, p.b->hull, p.X_WB).depth; }
 
@@ -186,19 +209,25 @@ void BM_Epa(benchmark::State& state, const PairSet& (*set)()) {
   state.SetItemsProcessed(state.iterations());
 }
 
+// Thread CPU time, so that the ratio is not skewed by other processes on a busy machine.
+double cpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
 // Both methods over the whole set per iteration, so the ratio comes from one run.
 void BM_Compare(benchmark::State& state, const PairSet& (*set)()) {
-  using Clock = std::chrono::steady_clock;
   const std::vector<Pair>& pairs = set().pairs;
   double sat_seconds = 0.0, epa_seconds = 0.0;
   for (auto _ : state) {
-    const auto t0 = Clock::now();
+    const double t0 = cpuSeconds();
     for (const Pair& p : pairs) benchmark::DoNotOptimize(sat(p));
-    const auto t1 = Clock::now();
+    const double t1 = cpuSeconds();
     for (const Pair& p : pairs) benchmark::DoNotOptimize(epa(p));
-    const auto t2 = Clock::now();
-    sat_seconds += std::chrono::duration<double>(t1 - t0).count();
-    epa_seconds += std::chrono::duration<double>(t2 - t1).count();
+    const double t2 = cpuSeconds();
+    sat_seconds += t1 - t0;
+    epa_seconds += t2 - t1;
   }
   const double queries = static_cast<double>(state.iterations()) * static_cast<double>(pairs.size());
   state.counters["sat_ns"] = 1e9 * sat_seconds / queries;
@@ -215,6 +244,9 @@ UNPILE_SAT_BENCH(boxBox);
 UNPILE_SAT_BENCH(cylCyl);
 UNPILE_SAT_BENCH(barrelBarrel);
 UNPILE_SAT_BENCH(boxCyl);
+UNPILE_SAT_BENCH(boxBoxShallow);
+UNPILE_SAT_BENCH(cylCylShallow);
+UNPILE_SAT_BENCH(barrelBarrelShallow);
 UNPILE_SAT_BENCH(boxBoxApart);
 UNPILE_SAT_BENCH(barrelBarrelApart);
 

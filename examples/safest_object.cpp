@@ -2,6 +2,7 @@
 // object a robot can take out first without moving the others.
 //
 //   build/bin/safest_object examples/boxes20_detected.json
+#include <unpile/core/error.hpp>
 #include <unpile/decision/decision.hpp>
 #include <unpile/io/scene_io.hpp>
 #include <unpile/refine/refine.hpp>

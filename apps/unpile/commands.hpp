@@ -17,5 +17,9 @@ Action addCompare(CLI::App& app);
 Action addAnalyze(CLI::App& app);
 Action addPlan(CLI::App& app);
 Action addRun(CLI::App& app);
+Action addGenerate(CLI::App& app);
+Action addOracle(CLI::App& app);
+Action addAgree(CLI::App& app);
+Action addScan(CLI::App& app);
 
 }  // namespace unpile::cli

@@ -25,6 +25,14 @@ int main(int argc, char** argv) {
   add("refine", "resolve inter-penetrations by the smallest translations", unpile::cli::addRefine);
   add("perturb", "add Gaussian pose noise to the movable objects", unpile::cli::addPerturb);
   add("compare", "pose errors IPE, RPE and PER of a refined scene against the truth", unpile::cli::addCompare);
+  add("generate", "a random pile settled by physics (Bullet) in a 20-foot container, on a floor or a pallet; "
+      "many piles with --count", unpile::cli::addGenerate);
+  add("oracle", "removal ground truth by simulation: what moves when each object is taken out",
+      unpile::cli::addOracle);
+  add("agree", "agreement of analyze (local and cascade) with the oracle on piles: confusion matrices, disagreements",
+      unpile::cli::addAgree);
+  add("scan", "simulated range scan (kinect, sr4000, fotonic-b70, lms200-tilt, ideal, custom): point cloud, "
+      "visible fraction of each object", unpile::cli::addScan);
 
   try {
     app.parse(argc, argv);

@@ -123,6 +123,28 @@ Shape readShape(const FieldContext& ctx, const json& shape) {
   return Shape(std::move(result));
 }
 
+// "material": a name ("black", ...) or {"reflectivity": r} with r in [0, 1]
+// (an object may carry more fields there; they are kept on rewrite). Unset
+// reflectivity: the sensor model's default.
+std::optional<double> readMaterial(const FieldContext& ctx, const json& value) {
+  static const std::pair<const char*, double> kNamed[] = {
+      {"white", 0.9}, {"cardboard", 0.7}, {"wood", 0.5}, {"grey", 0.4}, {"gray", 0.4},
+      {"dark", 0.15}, {"black", 0.05}};
+  if (value.is_string()) {
+    const std::string name = ctx.string(value, "material");
+    for (const auto& [known, r] : kNamed)
+      if (name == known) return r;
+    ctx.fail("material", "unknown material '" + name +
+                             "' (white, cardboard, wood, grey, dark, black, or {\"reflectivity\": r})");
+  }
+  ctx.object(value, "material");
+  const json* reflectivity = ctx.nested("material").optional(value, "reflectivity");
+  if (!reflectivity) return std::nullopt;  // other material properties: kept, not used
+  const double r = ctx.number(*reflectivity, "material.reflectivity");
+  if (r < 0.0 || r > 1.0) ctx.fail("material.reflectivity", "must be between 0 and 1");
+  return r;
+}
+
 SceneObject readObject(const std::string& file, const json& entry, size_t index, const Defaults& defaults,
                        const Isometry3& X_IS) {
   const FieldContext root(file, "");
@@ -140,6 +162,7 @@ SceneObject readObject(const std::string& file, const json& entry, size_t index,
   if (const json* m = ctx.optional(entry, "mass")) readMass(ctx, *m, o.mass_min, o.mass_max);
   o.friction = defaults.friction;
   if (const json* f = ctx.optional(entry, "friction")) o.friction = readFriction(ctx, *f);
+  if (const json* m = ctx.optional(entry, "material")) o.reflectivity = readMaterial(ctx, *m);
   return o;
 }
 

@@ -1,9 +1,39 @@
 #include <unpile/scene/container.hpp>
 #include <unpile/scene/stacked_pile.hpp>
 
+#include <cmath>
+#include <numbers>
 #include <random>
 
 namespace unpile {
+namespace {
+
+enum class Piece { kBox, kUpright, kBarrel, kLying };
+
+// "B12" and the like (appending, not "B" + string: GCC 12 warns falsely on that).
+std::string label(char prefix, int number) {
+  std::string id(1, prefix);
+  id += std::to_string(number);
+  return id;
+}
+
+}  // namespace
+
+std::string toString(PileKind kind) {
+  switch (kind) {
+    case PileKind::kBox: return "box";
+    case PileKind::kCylinder: return "cylinder";
+    case PileKind::kBarrel: return "barrel";
+    case PileKind::kMix: return "mix";
+  }
+  return "?";
+}
+
+std::optional<PileKind> pileKindFromString(const std::string& name) {
+  for (PileKind k : {PileKind::kBox, PileKind::kCylinder, PileKind::kBarrel, PileKind::kMix})
+    if (toString(k) == name) return k;
+  return std::nullopt;
+}
 
 Scene stackedBoxPile(const StackedPileOptions& o) {
   Scene scene;
@@ -11,6 +41,22 @@ Scene stackedBoxPile(const StackedPileOptions& o) {
   std::mt19937_64 rng(o.seed);
   // Uniform in [lo, hi) from the raw engine bits: identical on every platform.
   auto uniform = [&](double lo, double hi) { return lo + (hi - lo) * static_cast<double>(rng() >> 11) * 0x1.0p-53; };
+
+  // The next piece of a column (no draw at all for boxes: their piles stay as they were).
+  auto nextPiece = [&](bool lying_below) {
+    if (lying_below) return Piece::kLying;
+    switch (o.kind) {
+      case PileKind::kBox: return Piece::kBox;
+      case PileKind::kBarrel: return Piece::kBarrel;
+      case PileKind::kCylinder: return uniform(0, 1) < o.lying_fraction ? Piece::kLying : Piece::kUpright;
+      case PileKind::kMix: {
+        const Piece round = uniform(0, 1) < o.lying_fraction ? Piece::kLying : Piece::kUpright;
+        const Piece pieces[] = {Piece::kBox, round, Piece::kBarrel};
+        return pieces[rng() % 3];
+      }
+    }
+    return Piece::kBox;
+  };
 
   const int columns_across = static_cast<int>(Iso20::kWidth / o.cell);
   int placed = 0;
@@ -20,18 +66,51 @@ Scene stackedBoxPile(const StackedPileOptions& o) {
     const double y = (across - 0.5 * (columns_across - 1)) * o.cell;
     const int height = 1 + static_cast<int>(rng() % o.max_per_column);
     double z = 0.0;
+    bool lying_below = false;
     for (int level = 0; level < height && placed < o.boxes; ++level) {
-      const Vec3 size(uniform(o.min_side, o.max_side), uniform(o.min_side, o.max_side),
-                      uniform(o.min_height, o.max_height));
-      if (z + size.z() > Iso20::kHeight) break;
-      SceneObject box;
-      box.id = "B" + std::to_string(++placed);
-      box.shape = Shape(ConvexPolyhedron::box(size));
-      box.X_WO.translation() = Vec3(x + uniform(-0.03, 0.03), y + uniform(-0.03, 0.03), z + 0.5 * size.z());
-      box.mass_min = o.mass_min;
-      box.mass_max = o.mass_max;
-      scene.objects.push_back(std::move(box));
-      z += size.z();
+      const Piece piece = nextPiece(lying_below);
+      SceneObject object;
+      if (piece == Piece::kBox) {
+        const Vec3 size(uniform(o.min_side, o.max_side), uniform(o.min_side, o.max_side),
+                        uniform(o.min_height, o.max_height));
+        if (z + size.z() > Iso20::kHeight) break;
+        object.id = label('B', ++placed);
+        object.shape = Shape(ConvexPolyhedron::box(size));
+        // Both offsets drawn inside one constructor call, as the box piles always were:
+        // the order of the draws is the compiler's (GCC: y first), kept so that box
+        // piles stay what they were.
+        object.X_WO.translation() =
+            Vec3(x + uniform(-o.jitter, o.jitter), y + uniform(-o.jitter, o.jitter), z + 0.5 * size.z());
+        z += size.z();
+      } else if (piece == Piece::kLying) {
+        // Axis along y; turned half a segment about it so that a facet is at the bottom
+        // (and, for a multiple of 4 segments, at the top).
+        const double radius = 0.5 * uniform(o.min_height, o.max_height), length = uniform(o.min_side, o.max_side);
+        const double half_height = radius * std::cos(std::numbers::pi / o.segments);
+        if (z + 2 * half_height > Iso20::kHeight) break;
+        object.id = label('C', ++placed);
+        object.shape = Shape(ConvexPolyhedron::cylinder(radius, length, o.segments));
+        object.X_WO.linear() = (Eigen::AngleAxisd(-0.5 * std::numbers::pi, Vec3::UnitX()) *
+                                Eigen::AngleAxisd(std::numbers::pi / o.segments, Vec3::UnitZ()))
+                                   .toRotationMatrix();
+        object.X_WO.translation() = Vec3(x, y + uniform(-o.jitter, o.jitter), z + half_height);
+        z += 2 * half_height;
+        lying_below = true;
+      } else {
+        const bool barrel = piece == Piece::kBarrel;
+        const double widest = 0.5 * uniform(o.min_side, o.max_side), h = uniform(o.min_height, o.max_height);
+        if (z + h > Iso20::kHeight) break;
+        object.id = label(barrel ? 'R' : 'C', ++placed);
+        object.shape = Shape(barrel ? ConvexPolyhedron::barrel(widest / o.barrel_bulge, widest, h, o.segments)
+                                    : ConvexPolyhedron::cylinder(widest, h, o.segments));
+        const double dx = uniform(-o.jitter, o.jitter);
+        const double dy = uniform(-o.jitter, o.jitter);
+        object.X_WO.translation() = Vec3(x + dx, y + dy, z + 0.5 * h);
+        z += h;
+      }
+      object.mass_min = o.mass_min;
+      object.mass_max = o.mass_max;
+      scene.objects.push_back(std::move(object));
     }
   }
   return scene;

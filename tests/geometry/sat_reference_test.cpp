@@ -1,9 +1,18 @@
 // Randomised agreement of our SAT depth of penetration with Bullet's GJK/EPA
 // (btGjkEpaSolver2::Penetration, double build, margin 0, hulls built from
-// exactly our vertices), adjudicated where they differ by an independent exact
-// reference: the convex hull of the Minkowski difference A - B (all pairwise
-// vertex differences, by qhull), whose facet normals contain the direction of
-// least support, with every support evaluated by brute force over the vertices.
+// exactly our vertices) on 10,000 overlapping box pairs and 10,000 pairs of
+// 36-gon cylinders and barrels (and boxes), fixed seeds.
+//
+// For every pair: |ours - Bullet| <= 1e-6 m, the normals agree (or Bullet's
+// axis has the same exit distance: a tie), and moving A by our MTV leaves a
+// depth <= 1e-12 m by our SAT and <= 1e-6 m by Bullet. Where Bullet disagrees,
+// and on every 50th pair, an independent exact reference decides: the convex
+// hull of the Minkowski difference (all pairwise vertex differences, by qhull),
+// its least facet distance with every support taken by brute force over the
+// vertices; ours must match it to 1e-9 m. Bullet occasionally stops early (its
+// GJK reports "separated", or EPA returns an inner-polytope face short of the
+// boundary): about 1 pair in 2,000, always an underestimate, and the same
+// query seeded with the MTV direction then converges to the exact depth.
 #include <unpile/geometry/sat.hpp>
 
 #include <BulletCollision/CollisionShapes/btConvexHullShape.h>
@@ -96,18 +105,23 @@ Vec3 fromBullet(const btVector3& v) { return Vec3(v.x(), v.y(), v.z()); }
 // BulletConventionOnATrivialCase.
 struct BulletAnswer {
   bool penetrating = false;
+  int status = 0;  // btGjkEpaSolver2::sResults::eStatus
   double depth = 0.0;
   Vec3 normal = Vec3::Zero();
   Vec3 witness_normal = Vec3::Zero();  // (w1 - w0) / depth
 };
 
-BulletAnswer bulletPenetration(const Body& a, const Isometry3& X_WA, const Body& b, const Isometry3& X_WB) {
+// `guess` (world frame) seeds GJK; by default B's centre relative to A's, as
+// btGjkEpaPenetrationDepthSolver does.
+BulletAnswer bulletPenetration(const Body& a, const Isometry3& X_WA, const Body& b, const Isometry3& X_WB,
+                               const Vec3* guess_W = nullptr) {
   btGjkEpaSolver2::sResults r;
-  const Vec3 guess = X_WA.linear().transpose() * (X_WB.translation() - X_WA.translation());  // in A's frame
+  const Vec3 g = X_WA.linear().transpose() * (guess_W ? *guess_W : Vec3(X_WB.translation() - X_WA.translation()));
   BulletAnswer answer;
   answer.penetrating = btGjkEpaSolver2::Penetration(a.bullet.get(), toBullet(X_WA), b.bullet.get(), toBullet(X_WB),
-                                                    btVector3(guess.x(), guess.y(), guess.z()), r) &&
+                                                    btVector3(g.x(), g.y(), g.z()), r) &&  // GJK runs in A's frame
                        r.status == btGjkEpaSolver2::sResults::Penetrating;
+  answer.status = r.status;
   if (!answer.penetrating) return answer;
   answer.depth = -r.distance;
   answer.normal = X_WA.linear() * fromBullet(r.normal);
@@ -200,8 +214,21 @@ void checkPair(const Body& a, const Isometry3& X_WA, const Body& b, const Isomet
         // EPA works on an inner polytope of A - B: stopping early underestimates.
         EXPECT_LT(bullet.depth, exact) << label;
       }
-      std::printf("  %s: ours %.12f, Bullet %s %.12f, exact %.12f\n", label.c_str(), ours.depth,
-                  bullet.penetrating ? "" : "(no penetration)", bullet.depth, exact);
+      // Why: the same query seeded with other GJK directions (an EPA that
+      // converged would not depend on the seed).
+      const Vec3 seeds[] = {-ours.normal, Vec3::UnitX()};
+      std::printf("  %s: ours %.12f, exact %.12f, Bullet %.12f (status %d); reseeded:", label.c_str(), ours.depth,
+                  exact, bullet.depth, bullet.status);
+      for (const Vec3& seed : seeds) {
+        const BulletAnswer again = bulletPenetration(a, X_WA, b, X_WB, &seed);
+        std::printf(" %.12f (status %d)", again.depth, again.status);
+      }
+      std::printf("\n");
+      // Seeded with the answer's direction, Bullet converges to the exact depth:
+      // the disagreement is Bullet's (GJK or EPA stopping early), not ours.
+      const BulletAnswer reseeded = bulletPenetration(a, X_WA, b, X_WB, &seeds[0]);
+      EXPECT_TRUE(reseeded.penetrating) << label;
+      EXPECT_NEAR(reseeded.depth, exact, kDepthTolerance) << label;
     }
   }
 
@@ -309,6 +336,8 @@ TEST(SatReference, RandomBoxPairsAgreeWithBulletEpa) {
   print("box-box", s);
   EXPECT_EQ(s.pairs, 10000);
   EXPECT_LE(s.max_depth_diff, kDepthTolerance);
+  // Bullet's own failures stay rare (measured: 2 + 2 of 10000); many would mean we call it wrongly.
+  EXPECT_LE(s.bullet_failed + s.bullet_inaccurate, s.pairs / 100);
 }
 
 TEST(SatReference, Random36GonPairsAgreeWithBulletEpa) {
@@ -331,6 +360,8 @@ TEST(SatReference, Random36GonPairsAgreeWithBulletEpa) {
   print("36-gon", s);
   EXPECT_EQ(s.pairs, 10000);
   EXPECT_LE(s.max_depth_diff, kDepthTolerance);
+  // Bullet's own failures stay rare (measured: 7 of 10000); many would mean we call it wrongly.
+  EXPECT_LE(s.bullet_failed + s.bullet_inaccurate, s.pairs / 100);
 }
 
 }  // namespace

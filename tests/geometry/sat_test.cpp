@@ -265,6 +265,26 @@ TEST(Sat, TwoCylindersSideBySide) {
   EXPECT_NEAR(p.normal.z(), 0.0, 1e-12);
 }
 
+TEST(Sat, AnswerAlongTheLineOfCentroids) {
+  // The general path bounds its search with the exit along the line of
+  // centroids; here that line is itself the answer (a tie with a face axis).
+  const ConvexPolyhedron cyl = ConvexPolyhedron::cylinder(0.3, 1.0, 36);
+  const Penetration stacked = penetration(cyl, pose({0, 0, 0.7}), cyl, pose({0, 0, 0}));
+  EXPECT_NEAR(stacked.depth, 0.3, 1e-12);
+  EXPECT_TRUE(stacked.normal.isApprox(Vec3::UnitZ(), 1e-12)) << stacked.normal.transpose();
+  // Concentric (no line at all): a barrel inside a longer cylinder leaves through the side.
+  const ConvexPolyhedron barrel = ConvexPolyhedron::barrel(0.1, 0.15, 0.5, 36);
+  const ConvexPolyhedron tall = ConvexPolyhedron::cylinder(0.3, 2.0, 36);
+  const Penetration inside = penetration(barrel, pose({0, 0, 0}), tall, pose({0, 0, 0}));
+  // Mid-ring vertex (0.15 at 0 deg) to the side face at 5 deg: 0.15 cos 5 + 0.3 cos 5.
+  EXPECT_NEAR(inside.depth, 0.45 * std::cos(5.0 * kPi / 180.0), 1e-12);
+  EXPECT_NEAR(inside.normal.z(), 0.0, 1e-12);
+  // Touching end to end, along the line of centroids.
+  const Penetration touching = penetration(cyl, pose({0, 0, 1.0}), cyl, pose({0, 0, 0}), SatMode::kAllAxes);
+  EXPECT_NEAR(touching.depth, 0.0, 1e-15);
+  EXPECT_TRUE(touching.normal.isApprox(Vec3::UnitZ(), 1e-12));
+}
+
 // ---------------------------------------------------------------------------
 // The sign and direction convention, on random poses
 
@@ -339,6 +359,51 @@ TEST(Sat, BoxFastPathAgreesWithGeneralPath) {
   }
   EXPECT_GT(overlapping, 1000);
   EXPECT_GT(separated, 1000);
+}
+
+// The general path against a brute-force SAT over the same candidate axes
+// (every face axis and every edge-direction cross product, every projection
+// over all vertices): equal for overlapping and, in kAllAxes mode, for apart
+// hulls too (the largest gap over the candidate axes). In early-exit mode an
+// apart pair only needs some separating axis, with its gap exact.
+TEST(Sat, GeneralPathMatchesBruteForceSat) {
+  Random random(5);
+  const ConvexPolyhedron shapes[] = {ConvexPolyhedron::cylinder(0.3, 0.8, 36), ConvexPolyhedron::cylinder(0.45, 0.15, 36),
+                                     ConvexPolyhedron::barrel(0.1, 0.14, 1.1, 36), ConvexPolyhedron::barrel(0.3, 0.4, 0.5, 36),
+                                     hullBox({0.7, 0.2, 0.4}), ConvexPolyhedron::box({0.3, 0.3, 0.3})};
+  int overlapping = 0, apart = 0;
+  for (int trial = 0; trial < 240; ++trial) {
+    const ConvexPolyhedron& a = shapes[trial % 6];
+    const ConvexPolyhedron& b = shapes[(trial / 6) % 6];
+    if (a.boxHalfExtents() && b.boxHalfExtents()) continue;
+    const Mat3 R_A = random.rotation();
+    const Mat3 R_B = trial % 5 == 0 ? Mat3(R_A * rotation(Vec3::UnitZ(), random.uniform(0, kPi))) : random.rotation();
+    const Isometry3 X_WA = pose(random.inBall(0.3), R_A);
+    const Isometry3 X_WB = pose(X_WA.translation() + random.inBall(1.0), R_B);
+    double brute = std::numeric_limits<double>::infinity();
+    for (const Vec3& n : a.faceAxes()) brute = std::min(brute, overlapAlong(a, X_WA, b, X_WB, R_A * n));
+    for (const Vec3& n : b.faceAxes()) brute = std::min(brute, overlapAlong(a, X_WA, b, X_WB, R_B * n));
+    for (const Vec3& e_A : a.edgeDirections()) {
+      for (const Vec3& e_B : b.edgeDirections()) {
+        const Vec3 l = (R_A * e_A).cross(R_B * e_B);
+        if (l.norm() >= 1e-8) brute = std::min(brute, overlapAlong(a, X_WA, b, X_WB, l.normalized()));
+      }
+    }
+    const Penetration all = penetration(a, X_WA, b, X_WB, SatMode::kAllAxes);
+    ASSERT_NEAR(all.depth, brute, 1e-12) << trial;
+    EXPECT_NEAR(overlapAlong(a, X_WA, b, X_WB, all.normal), all.depth, 1e-12) << trial;
+    const Penetration early = penetration(a, X_WA, b, X_WB, SatMode::kEarlyExit);
+    ASSERT_EQ(early.overlapping(), brute > 0.0) << trial;
+    EXPECT_NEAR(overlapAlong(a, X_WA, b, X_WB, early.normal), early.depth, 1e-12) << trial;
+    if (brute > 0.0) {
+      ++overlapping;
+      EXPECT_NEAR(early.depth, brute, 1e-12) << trial;
+    } else {
+      ++apart;
+    }
+  }
+  EXPECT_GT(overlapping, 40);
+  EXPECT_GT(apart, 40);
 }
 
 // ---------------------------------------------------------------------------

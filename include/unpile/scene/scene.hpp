@@ -18,6 +18,9 @@ struct SceneObject {
   double mass_max = 50.0;
   double friction = 0.5;                   // largest friction coefficient mu
   bool from_container = false;             // added by a container preset, not by the file
+  // Diffuse reflectivity in [0, 1] at the range sensors' wavelength, from the
+  // optional "material" field; unset: the sensor model's default (sensing module).
+  std::optional<double> reflectivity;
 
   Vec3 centreOfMass() const { return X_WO * shape.centroid(); }
   Aabb aabb() const { return shape.aabb(X_WO); }

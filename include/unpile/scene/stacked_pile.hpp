@@ -4,23 +4,50 @@
 // ISO 20-foot container and on each other, filled from the back wall towards
 // the door, with a few centimetres between columns so that pose noise of the
 // thesis' size (sigma 0.05 m, 5 deg) makes neighbours inter-penetrate.
+//
+// Other kinds use the same columns (thesis §5.5.1 categories CBX, CYL, BRL, MIX):
+// upright cylinders and barrels (diameter in [min_side, max_side], height in
+// [min_height, max_height]) stand on each other like the boxes; a lying cylinder
+// (axis across the container, diameter in [min_height, max_height], length in
+// [min_side, max_side]) rests on a facet, only moves along its axis, and only
+// lying cylinders go on top of it, so that every column is at rest.
 #include <unpile/scene/scene.hpp>
 
 #include <cstdint>
+#include <optional>
+#include <string>
 
 namespace unpile {
 
+enum class PileKind {
+  kBox,       // boxes only ("B1".."Bn"): the original piles, unchanged
+  kCylinder,  // upright and lying cylinders ("C<k>")
+  kBarrel,    // upright barrels ("R<k>")
+  kMix,       // any of the above, chosen per object
+};
+std::string toString(PileKind kind);                          // "box", "cylinder", "barrel", "mix"
+std::optional<PileKind> pileKindFromString(const std::string& name);
+
 struct StackedPileOptions {
-  int boxes = 20;
+  int boxes = 20;                               // number of objects, whatever their kind
   std::uint64_t seed = 1;
-  double min_side = 0.40, max_side = 0.65;      // m, footprint sides
+  double min_side = 0.40, max_side = 0.65;      // m, footprint sides (diameters of upright round objects)
   double min_height = 0.30, max_height = 0.60;  // m
   double cell = 0.72;                           // m, column pitch
   int max_per_column = 3;
-  double mass_min = 5.0, mass_max = 30.0;       // kg, bounds written to each box
+  double mass_min = 5.0, mass_max = 30.0;       // kg, bounds written to each object
+  PileKind kind = PileKind::kBox;
+  int segments = 36;                            // polygon sides of cylinders and barrels
+  double barrel_bulge = 1.2;                    // barrel radius at mid height over its end radius
+  double lying_fraction = 0.25;                 // chance that a cylinder lies (its column continues lying)
+  // m, largest random offset of an object from its column's axis (x and y; lying
+  // cylinders only along theirs). With 0 and min_side = max_side = cell the
+  // columns touch: a packed pile whose objects also press on their neighbours.
+  double jitter = 0.03;
 };
 
-// Container walls first, then boxes "B1".."Bn" (all movable).
+// Container walls first, then the objects (all movable), numbered in placement
+// order; with kind = kBox the same scene, byte for byte, as before kinds existed.
 Scene stackedBoxPile(const StackedPileOptions& options);
 
 }  // namespace unpile

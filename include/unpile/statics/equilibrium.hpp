@@ -13,6 +13,7 @@
 // bounds, which couples bodies solved together.
 #include <unpile/contacts/contacts.hpp>
 
+#include <memory>
 #include <vector>
 
 namespace unpile {
@@ -34,8 +35,26 @@ struct Act {
 };
 std::vector<Act> actRelations(const std::vector<Contact>& contacts, const StaticsOptions& options = {});
 
-// Answers "can these bodies stand?" for one scene and its contacts. Thread-safe:
-// every query builds its own LP.
+// Answers "can these bodies stand?" for one scene and its contacts. Thread-safe.
+//
+// How queries are answered (the answers are those of one LP per query, built from
+// scratch; see docs/benchmarks.md "Support analysis" for the effect):
+//  * A query's LP is block-diagonal over the connected components of the free
+//    bodies (masses are per body; only a contact between two free bodies couples
+//    them), so each component is solved on its own.
+//  * A component's LP depends only on its bodies and on which of their contacts
+//    are gone, so its answer is memoised on exactly that: the removal analysis
+//    asks the same question many times.
+//  * A component of 8 or more bodies is solved from the optimal basis of the LP
+//    of all movable bodies (built and solved once): the same LP with the rows of
+//    bodies outside the component made free and the forces of removed contacts
+//    bounded to 0. A cascade asks about the pile less a few bodies, which takes a
+//    few dozen pivots from there instead of hundreds from scratch.
+//  * leastResidualFailures is always solved from scratch, as built (its optimum
+//    need not be unique, and the failing set must not depend on the start).
+//  * On glibc, the first solver raises malloc's trim and mmap thresholds once
+//    (32 MB / 8 MB): CLP's factorization allocates about 1 MB per solve, which
+//    the default thresholds hand back to the OS and page-fault in again every LP.
 class EquilibriumSolver {
  public:
   EquilibriumSolver(const Scene& scene, const std::vector<Contact>& contacts, const StaticsOptions& options = {});
@@ -54,13 +73,18 @@ class EquilibriumSolver {
 
  private:
   struct Lp;
+  struct Memo;
   Lp build(const std::vector<int>& free, const std::vector<char>& removed, bool with_residuals) const;
+  bool componentCanStand(const std::vector<int>& bodies, const std::vector<char>& removed) const;
+  bool warmCanStand(const std::vector<int>& bodies, const std::vector<char>& removed) const;
+  std::vector<int> solveLeastResidual(const std::vector<int>& free, const std::vector<char>& removed) const;
 
   const Scene& scene_;
   std::vector<Contact> contacts_;
   StaticsOptions options_;
   std::vector<std::vector<int>> contacts_of_;
   std::vector<Vec3List> generators_;  // per contact, force directions on object a
+  std::shared_ptr<Memo> memo_;        // shared by copies: answers depend on scene and contacts only
 };
 
 }  // namespace unpile

@@ -1,0 +1,257 @@
+// scan: a simulated range scan of a scene (thesis Table 3.1 sensors, Embree ray casting).
+#include "commands.hpp"
+
+#include <unpile/core/error.hpp>
+#include <unpile/io/scene_io.hpp>
+#include <unpile/scene/container.hpp>
+#include <unpile/sensing/cloud_io.hpp>
+#include <unpile/sensing/scan.hpp>
+
+#include <array>
+#include <cmath>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <sstream>
+
+namespace unpile::cli {
+namespace {
+
+using nlohmann::json;
+using namespace unpile::sensing;
+
+// Default station: the thesis' nearest sensor distance (§3.2.3, 0.5 m from the
+// container's front edge) at the container's mid height (§3.2.3, "approximately
+// equal to the middle height"), centred, looking in.
+constexpr double kDefaultDistance = 0.5;
+constexpr double kDefaultHeight = Iso20::kHeight / 2.0;
+
+struct ScanArgs {
+  std::string scene, out, report, scene_out;
+  std::string sensor = "ideal";
+  std::uint64_t seed = 1;
+  bool ascii = false, no_noise = false, no_dropout = false, no_visibility = false, static_visibility = false;
+  double distance = kDefaultDistance, height = kDefaultHeight;
+  std::vector<double> position, look_at, fov, resolution, noise, dropout_intensity;
+  std::optional<double> max_range, min_range, reflectivity, resolution_scale;
+  std::string projection;
+  double surface_spacing = 0.01;
+  int threads = 0;
+};
+
+[[noreturn]] void optionError(const std::string& option, const std::string& problem) {
+  throw InputError("unpile scan", "", option, problem);
+}
+
+json vec(const Vec3& v) { return json::array({v.x(), v.y(), v.z()}); }
+
+SensorModel buildSensor(const ScanArgs& a) {
+  SensorModel s;
+  try {
+    s = sensorModel(a.sensor);
+  } catch (const std::invalid_argument&) {
+    std::string names;
+    for (const std::string& n : sensorNames()) names += (names.empty() ? "" : ", ") + n;
+    optionError("--sensor", "unknown sensor '" + a.sensor + "' (" + names + ")");
+  }
+  if (!a.projection.empty()) s.projection = a.projection == "tilting" ? Projection::tilting : Projection::pinhole;
+  if (!a.fov.empty()) {
+    s.fov_h_deg = a.fov[0];
+    s.fov_v_deg = a.fov[1];
+  }
+  if (!a.resolution.empty()) {
+    for (double r : a.resolution)
+      if (r < 1 || r != std::floor(r)) optionError("--resolution", "expected two positive integers");
+    s.cols = static_cast<int>(a.resolution[0]);
+    s.rows = static_cast<int>(a.resolution[1]);
+  }
+  if (a.resolution_scale) {
+    s.cols = std::max(1, static_cast<int>(std::lround(s.cols * *a.resolution_scale)));
+    s.rows = std::max(1, static_cast<int>(std::lround(s.rows * *a.resolution_scale)));
+  }
+  if (a.max_range) s.max_range = *a.max_range;
+  if (a.min_range) s.min_range = *a.min_range;
+  if (!a.noise.empty()) {
+    s.noise_a = a.noise[0];
+    s.noise_b = a.noise.size() > 1 ? a.noise[1] : 0.0;
+    s.noise_c = a.noise.size() > 2 ? a.noise[2] : 0.0;
+    s.noise_source = "--noise";
+  }
+  if (!a.dropout_intensity.empty()) {
+    s.dropout = true;
+    s.intensity_lo = a.dropout_intensity[0];
+    s.intensity_hi = a.dropout_intensity[1];
+  }
+  if (a.reflectivity) s.default_reflectivity = *a.reflectivity;
+  return s;
+}
+
+json sensorJson(const SensorModel& s, bool noise, bool dropout) {
+  json j = {{"name", s.name},
+            {"projection", s.projection == Projection::pinhole ? "pinhole" : "tilting"},
+            {"fov_deg", {s.fov_h_deg, s.fov_v_deg}},
+            {"resolution", {s.cols, s.rows}},
+            {"min_range", s.min_range},
+            {"max_range", s.max_range}};
+  j["noise"] = noise ? json{{"sigma", "a + b d + c d^2"}, {"a", s.noise_a}, {"b", s.noise_b}, {"c", s.noise_c},
+                            {"source", s.noise_source}}
+                     : json(nullptr);
+  j["dropout"] = dropout && s.dropout
+                     ? json{{"intensity_lo", s.intensity_lo},
+                            {"intensity_hi", s.intensity_hi},
+                            {"reference_range", s.reference_range > 0.0 ? s.reference_range : s.max_range},
+                            {"default_reflectivity", s.default_reflectivity}}
+                     : json(nullptr);
+  return j;
+}
+
+}  // namespace
+
+Action addScan(CLI::App& app) {
+  auto a = std::make_shared<ScanArgs>();
+  app.add_option("scene", a->scene, "scene file, or - for stdin")->required();
+  app.add_option("--sensor", a->sensor,
+                 "ideal (default), kinect, sr4000, fotonic-b70, lms200-tilt (thesis Table 3.1), or custom");
+  app.add_option("--out", a->out, "write the point cloud here: .pcd or .ply (fields x y z label)");
+  app.add_option("--report", a->report, "write the JSON report here instead of stdout");
+  app.add_option("--scene-out", a->scene_out, "also write the scene with its \"cloud\" field set to --out");
+  app.add_flag("--ascii", a->ascii, "ASCII cloud (default binary)");
+  app.add_option("--seed", a->seed, "seed of the range noise and dropout (default 1)");
+  app.add_flag("--no-noise", a->no_noise, "exact ranges");
+  app.add_flag("--no-dropout", a->no_dropout, "every ray that hits within range returns");
+  app.add_option("--distance", a->distance, "sensor distance outside the container door, m (default 0.5)");
+  app.add_option("--height", a->height, "sensor height above the container floor, m (default 1.1965, mid height)");
+  app.add_option("--position", a->position, "sensor position X Y Z in the scene's frame (overrides --distance, --height)")
+      ->expected(3);
+  app.add_option("--look-at", a->look_at, "point X Y Z the sensor looks at (default: straight into the container, +x)")
+      ->expected(3);
+  app.add_option("--projection", a->projection, "pinhole (camera) or tilting (nodding line scanner)")
+      ->check(CLI::IsMember({"pinhole", "tilting"}));
+  app.add_option("--fov", a->fov, "field of view H V, degrees")->expected(2);
+  app.add_option("--resolution", a->resolution, "rays across and down, COLS ROWS")->expected(2);
+  app.add_option("--resolution-scale", a->resolution_scale, "multiply the sensor's resolution (e.g. 0.25 for tests)")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--max-range", a->max_range, "maximum range, m");
+  app.add_option("--min-range", a->min_range, "minimum range, m");
+  app.add_option("--noise", a->noise, "range noise sigma = A + B d + C d^2 (m), give A [B [C]]")->expected(1, 3);
+  app.add_option("--dropout-intensity", a->dropout_intensity,
+                 "dropout below LO, full return above HI, of rho cos(theta) (d_ref / d)^2")
+      ->expected(2);
+  app.add_option("--reflectivity", a->reflectivity, "reflectivity of objects without a material (default 0.7)")
+      ->check(CLI::Range(0.0, 1.0));
+  app.add_option("--surface-spacing", a->surface_spacing,
+                 "grid spacing of the visible-fraction estimate on object surfaces, m (default 0.01)")
+      ->check(CLI::PositiveNumber);
+  app.add_flag("--no-visibility", a->no_visibility, "skip the visible fractions");
+  app.add_flag("--static-visibility", a->static_visibility, "visible fractions of static objects too");
+  app.add_option("--threads", a->threads, "ray casting threads (default all cores; same result)")
+      ->check(CLI::NonNegativeNumber);
+  return [a] {
+    ScanOptions options;
+    options.sensor = buildSensor(*a);
+    options.seed = a->seed;
+    options.noise = !a->no_noise;
+    options.dropout = !a->no_dropout;
+    options.visibility = !a->no_visibility;
+    options.static_visibility = a->static_visibility;
+    options.surface_spacing = a->surface_spacing;
+    options.threads = a->threads;
+
+    std::optional<CloudFormat> format;
+    if (!a->out.empty()) {
+      if (a->out == "-") optionError("--out", "the cloud must go to a file (.pcd or .ply)");
+      try {
+        format = cloudFormatFromPath(a->out);
+      } catch (const std::invalid_argument& e) {
+        optionError("--out", e.what());
+      }
+    }
+    if (!a->scene_out.empty() && a->out.empty()) optionError("--scene-out", "needs --out, the cloud it refers to");
+
+    const SceneDocument doc = readScene(a->scene);
+    Vec3 container_origin = Vec3::Zero();
+    if (doc.json.contains("container") && doc.json["container"].contains("position"))
+      container_origin = doc.q_IS * Vec3(doc.json["container"]["position"][0].get<double>(),
+                                         doc.json["container"]["position"][1].get<double>(),
+                                         doc.json["container"]["position"][2].get<double>());
+    Isometry3 X_WS = doorSensorPose(container_origin, a->distance, a->height);
+    if (!a->position.empty()) X_WS.translation() = doc.q_IS * Vec3(a->position[0], a->position[1], a->position[2]);
+    if (!a->look_at.empty()) {
+      const Vec3 target = doc.q_IS * Vec3(a->look_at[0], a->look_at[1], a->look_at[2]);
+      if ((target - X_WS.translation()).norm() < 1e-9) optionError("--look-at", "coincides with the sensor position");
+      X_WS = lookAtPose(X_WS.translation(), target);
+    }
+    options.X_WS = X_WS;
+
+    ScanResult result;
+    try {
+      result = scan(doc.scene, options);
+    } catch (const std::invalid_argument& e) {
+      optionError("--sensor", e.what());
+    }
+
+    const Quat q_file = doc.q_IS.conjugate() * Quat(X_WS.linear());
+    const Vec3 p_file = toFileFrame(doc, X_WS.translation());
+    if (format) {
+      std::vector<LabelledPoint> cloud;
+      cloud.reserve(result.points.size());
+      for (const ScanPoint& p : result.points) {
+        const Vec3 v = toFileFrame(doc, p.p_W);
+        cloud.push_back({static_cast<float>(v.x()), static_cast<float>(v.y()), static_cast<float>(v.z()),
+                         static_cast<std::uint32_t>(p.object)});
+      }
+      CloudHeader header;
+      header.viewpoint_position = p_file;
+      header.viewpoint_orientation = q_file;
+      std::ostringstream seed;
+      seed << "unpile scan, sensor " << options.sensor.name << ", seed " << options.seed
+           << "; label = index of the object (see the scan report)";
+      header.comments.push_back(seed.str());
+      writeText(encodeCloud(cloud, *format, !a->ascii, header), a->out);
+    }
+    if (!a->scene_out.empty()) {
+      json scene_json = sceneJson(doc, doc.scene);
+      const std::filesystem::path base = std::filesystem::absolute(a->scene_out).parent_path();
+      scene_json["cloud"] = std::filesystem::absolute(a->out).lexically_relative(base).generic_string();
+      writeJson(scene_json, a->scene_out);
+    }
+
+    json objects = json::array(), seen = json::array(), layer = json::array();
+    for (std::size_t i = 0; i < doc.scene.objects.size(); ++i) {
+      const SceneObject& o = doc.scene.objects[i];
+      const ObjectView& v = result.objects[i];
+      json entry = {{"id", o.id}, {"label", i}, {"static", o.is_static}, {"hits", v.hits}, {"points", v.points}};
+      if (o.reflectivity) entry["reflectivity"] = *o.reflectivity;
+      if (v.visibility_computed) {
+        entry["surface_area"] = v.surface_area;
+        entry["visible_area"] = v.visible_area;
+        entry["visible_fraction"] = v.visibleFraction();
+        if (!o.is_static && v.visible_area > 0.0) layer.push_back(o.id);
+      } else {
+        entry["visible_fraction"] = nullptr;
+      }
+      if (!o.is_static && v.points > 0) seen.push_back(o.id);
+      objects.push_back(entry);
+    }
+    json report = {{"sensor", sensorJson(options.sensor, options.noise, options.dropout)},
+                   {"pose", {{"position", vec(p_file)},
+                             {"orientation", {q_file.x(), q_file.y(), q_file.z(), q_file.w()}}}},
+                   {"seed", options.seed},
+                   {"cloud", a->out.empty() ? json(nullptr) : json(a->out)},
+                   {"rays", result.rays},
+                   {"hits", result.hits},
+                   {"dropped", result.dropped},
+                   {"points", result.points.size()},
+                   {"surface_spacing", options.surface_spacing},
+                   {"surface_samples", result.samples},
+                   {"seconds", result.seconds},
+                   {"visibility_seconds", result.visibility_seconds},
+                   {"objects", objects},
+                   {"seen", seen},
+                   {"visible_layer", layer}};
+    writeJson(report, a->report);
+    return 0;
+  };
+}
+
+}  // namespace unpile::cli

@@ -1,0 +1,445 @@
+// generate, oracle and agree: physics-settled piles, removal ground truth by
+// simulation, and the agreement of the analysis with it (thesis §4.3.1, §5.5).
+#include "commands.hpp"
+
+#include <unpile/core/error.hpp>
+#include <unpile/decision/decision.hpp>
+#include <unpile/io/scene_io.hpp>
+#include <unpile/simulation/agreement.hpp>
+#include <unpile/simulation/dataset.hpp>
+#include <unpile/simulation/generate.hpp>
+#include <unpile/simulation/oracle.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <unistd.h>
+
+namespace unpile::cli {
+namespace {
+
+// A one-line progress bar on stderr, drawn only when stderr is a terminal or
+// --progress asks for it; redrawn at most every 0.2 s.
+class ProgressBar {
+ public:
+  ProgressBar(bool forced, std::string label) : enabled_(forced || ::isatty(2)), label_(std::move(label)) {}
+  ~ProgressBar() { finish(); }
+  void update(long done, long total, const std::string& note = "") {
+    if (!enabled_ || total <= 0) return;
+    const auto now = std::chrono::steady_clock::now();
+    if (drawn_ && done == last_done_ && now - last_ < std::chrono::milliseconds(200)) return;
+    if (drawn_ && done < total && now - last_ < std::chrono::milliseconds(50)) return;
+    last_ = now;
+    last_done_ = done;
+    drawn_ = true;
+    constexpr int kWidth = 30;
+    const int filled = static_cast<int>(kWidth * done / total);
+    std::string bar(filled, '#');
+    bar += std::string(kWidth - filled, '.');
+    std::fprintf(stderr, "\r%s [%s] %ld/%ld %s\033[K", label_.c_str(), bar.c_str(), done, total, note.c_str());
+    std::fflush(stderr);
+  }
+  void finish() {
+    if (enabled_ && drawn_) std::fputc('\n', stderr);
+    drawn_ = false;
+  }
+
+ private:
+  bool enabled_;
+  std::string label_;
+  bool drawn_ = false;
+  long last_done_ = -1;
+  std::chrono::steady_clock::time_point last_;
+};
+
+[[noreturn]] void badOption(const std::string& option, const std::string& problem) {
+  throw InputError("unpile", "", option, problem);
+}
+
+// "MIN:MAX" or a single value.
+Interval parseInterval(const std::string& option, const std::string& text) {
+  auto number = [&](const std::string& s) {
+    try {
+      size_t used = 0;
+      const double v = std::stod(s, &used);
+      if (used == s.size()) return v;
+    } catch (const std::exception&) {
+    }
+    badOption(option, "expected MIN:MAX or a number, got '" + text + "'");
+  };
+  const size_t colon = text.find(':');
+  if (colon == std::string::npos) {
+    const double v = number(text);
+    return {v, v};
+  }
+  return {number(text.substr(0, colon)), number(text.substr(colon + 1))};
+}
+
+std::string showInterval(const Interval& i) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%g:%g", i.min, i.max);
+  return buf;
+}
+
+struct IntervalFlag {
+  const char* name;
+  Interval* target;
+  std::string text;
+};
+
+// Oracle settings shared by oracle and agree.
+struct OracleFlags {
+  OracleOptions options;
+  bool full_duration = false;
+  bool progress = false;
+  std::string contact_normal = "sat";
+};
+
+void addOracleOptions(CLI::App& app, OracleFlags& f) {
+  OracleOptions& o = f.options;
+  app.add_option("--duration", o.duration, "simulated seconds after each removal (default 2)")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--translation-threshold", o.translation_threshold,
+                 "an object moved when its centre of mass deviates more than this from the control run, m "
+                 "(default 0.02)")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--rotation-threshold-deg", o.rotation_threshold_deg,
+                 "... or it turned more than this against the control run, degrees (default 5)")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--sample-interval", o.sample_interval, "poses are compared every this many seconds (default 0.05)")
+      ->check(CLI::PositiveNumber);
+  app.add_flag("--full-duration", f.full_duration,
+               "always simulate the whole duration (default: stop a run once everything is at rest again)");
+  app.add_option("--time-step", o.physics.time_step, "physics time step, s (default 1/240)")
+      ->check(CLI::Range(1e-5, 0.1));
+  app.add_option("--solver-iterations", o.physics.solver_iterations, "Bullet solver iterations (default 30)")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--contact-normal", f.contact_normal,
+                 "contact normals: sat (default: unpile's exact SAT), gjk-epa or bullet-sat (Bullet's; slow)")
+      ->check(CLI::IsMember({"sat", "gjk-epa", "bullet-sat"}));
+  app.add_option("--threads", o.threads, "worlds simulated in parallel (default: all cores)")
+      ->check(CLI::NonNegativeNumber);
+  app.add_flag("--progress", f.progress, "show a progress bar on stderr even when it is not a terminal");
+}
+
+OracleOptions resolved(const OracleFlags& f) {
+  OracleOptions o = f.options;
+  o.early_exit = !f.full_duration;
+  o.physics.contact_normal = contactNormalFromString(f.contact_normal);
+  return o;
+}
+
+// Analysis settings of agree (the same flags as analyze).
+void addAnalysisOptions(CLI::App& app, AnalysisOptions& o) {
+  app.add_option("--contact-tolerance", o.contacts.tolerance,
+                 "gap or penetration within which objects touch, m (default 0.005)")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--vertical-tolerance-deg", o.support.statics.vertical_plane_tolerance_deg,
+                 "separating planes this close to vertical give no ACT relation (default 1)")
+      ->check(CLI::Range(0.0, 45.0));
+  app.add_option("--friction-edges", o.support.statics.friction_cone_edges,
+                 "edges of the inscribed friction pyramid (default 8)")
+      ->check(CLI::Range(3, 64));
+  app.add_flag("--side-friction", o.support.statics.side_friction,
+               "allow friction across vertical contacts in the analysis");
+}
+
+std::string generationKind(const SceneDocument& doc) {
+  const auto g = doc.json.find("generation");
+  if (g != doc.json.end() && g->is_object() && g->contains("kind") && (*g)["kind"].is_string())
+    return (*g)["kind"].get<std::string>();
+  return "-";
+}
+
+// Scene files to run; a dataset index (a JSON object with "piles" and no
+// "objects") stands for the piles it lists.
+std::vector<std::string> expandScenes(const std::vector<std::string>& inputs) {
+  std::vector<std::string> scenes;
+  for (const std::string& path : inputs) {
+    if (path != "-" && std::filesystem::path(path).filename() == "index.json") {
+      std::ifstream in(path);
+      nlohmann::json index = nlohmann::json::parse(in, nullptr, false);
+      if (index.is_object() && index.contains("piles") && !index.contains("objects")) {
+        for (const nlohmann::json& e : index["piles"])
+          if (e.contains("file") && e["file"].is_string())
+            scenes.push_back((std::filesystem::path(path).parent_path() / e["file"].get<std::string>()).string());
+        continue;
+      }
+    }
+    scenes.push_back(path);
+  }
+  return scenes;
+}
+
+PileAgreement agreeOne(const std::string& path, const AnalysisOptions& analysis, const OracleOptions& oracle) {
+  const SceneDocument doc = readScene(path);
+  AnalysisOptions local = analysis, cascade = analysis;
+  local.support.analysis = SupportAnalysis::kLocal;
+  cascade.support.analysis = SupportAnalysis::kCascade;
+  const SceneAnalysis a_local = analyzeScene(doc.scene, local);
+  const SceneAnalysis a_cascade = analyzeScene(doc.scene, cascade);
+  const OracleResult truth = runOracle(doc.scene, oracle);
+  return comparePile(path, generationKind(doc), doc.scene, a_local, a_cascade, truth);
+}
+
+}  // namespace
+
+Action addGenerate(CLI::App& app) {
+  auto opts = std::make_shared<GenerateOptions>();
+  auto kind = std::make_shared<std::string>("box");
+  auto objects = std::make_shared<std::string>("20");
+  auto container = std::make_shared<std::string>("iso20");
+  auto out = std::make_shared<std::string>();
+  auto out_dir = std::make_shared<std::string>();
+  auto count = std::make_shared<long>(0);
+  auto seed_range = std::make_shared<std::string>();
+  auto resume = std::make_shared<bool>(false);
+  auto threads = std::make_shared<int>(0);
+  auto progress = std::make_shared<bool>(false);
+  auto contact_normal = std::make_shared<std::string>("sat");
+  auto intervals = std::make_shared<std::vector<IntervalFlag>>(std::vector<IntervalFlag>{
+      {"--box-side", &opts->box_side, ""},
+      {"--cylinder-radius", &opts->cylinder_radius, ""},
+      {"--cylinder-height", &opts->cylinder_height, ""},
+      {"--barrel-radius", &opts->barrel_radius, ""},
+      {"--barrel-bulge", &opts->barrel_bulge, ""},
+      {"--barrel-height", &opts->barrel_height, ""},
+      {"--mass", &opts->mass, ""},
+      {"--friction", &opts->friction, ""},
+  });
+  const char* interval_help[] = {
+      "carton side lengths, m",
+      "cylinder radius, m",
+      "cylinder height, m",
+      "barrel radius at its ends, m",
+      "barrel widest radius (mid height) / end radius",
+      "barrel height, m",
+      "mass of each object, kg",
+      "friction coefficient of each object",
+  };
+  app.add_option("--kind", *kind,
+                 "box, cylinder, barrel or mix (equal shares); with --count also a comma list or all (default box)");
+  app.add_option("--objects", *objects,
+                 "objects per pile (default 20); with --count also a list N1,N2,... (cycled by seed) or MIN:MAX "
+                 "(drawn from the seed)");
+  app.add_option("--seed", opts->seed, "random seed; with --count the first seed (default 1)");
+  app.add_option("--container", *container, "iso20 (default; ISO 20-foot container), floor or pallet (EUR pallet)")
+      ->check(CLI::IsMember({"iso20", "floor", "pallet"}));
+  app.add_flag("--upright", opts->upright, "drop objects with a random yaw only (default: random orientation)");
+  for (size_t k = 0; k < intervals->size(); ++k) {
+    IntervalFlag& f = (*intervals)[k];
+    app.add_option(f.name, f.text, std::string(interval_help[k]) + ", MIN:MAX or one value (default " +
+                                       showInterval(*f.target) + ")");
+  }
+  app.add_option("--segments", opts->segments, "polygon edges of cylinders and barrels (default 36)")
+      ->check(CLI::Range(3, 4096));
+  app.add_option("--base-friction", opts->base_friction, "friction of floor, walls and pallet (default 0.5)")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--time-step", opts->physics.time_step, "physics time step, s (default 1/240)")
+      ->check(CLI::Range(1e-5, 0.1));
+  app.add_option("--solver-iterations", opts->physics.solver_iterations, "Bullet solver iterations (default 30)")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--contact-normal", *contact_normal,
+                 "contact normals: sat (default: unpile's exact SAT), gjk-epa or bullet-sat (Bullet's; slow)")
+      ->check(CLI::IsMember({"sat", "gjk-epa", "bullet-sat"}));
+  app.add_option("--rest-speed", opts->rest.linear_speed, "at rest below this speed, m/s (default 0.01)")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--rest-angular-deg", opts->rest.angular_speed_deg,
+                 "... and below this angular speed, deg/s (default 3)")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--rest-time", opts->rest.hold_time, "... for this long, s (default 0.5)")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--settle-time", opts->settle_time,
+                 "longest final settling, s; a pile not at rest by then is reported as not settled (default 30)")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--batch-time", opts->batch_time, "longest wait for one dropped batch, s (default 4)")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--drop-gap", opts->drop_gap, "clearance between dropped objects and the pile, m (default 0.03)")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--out", *out, "write the pile here instead of stdout");
+  app.add_option("--count", *count, "dataset: this many piles per kind, seeds --seed, --seed + 1, ...")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--seed-range", *seed_range, "dataset: the seeds A, ..., B-1 (A:B; instead of --seed/--count)");
+  app.add_option("--out-dir", *out_dir, "dataset: folder for the piles and index.json");
+  app.add_flag("--resume", *resume, "dataset: keep piles already in the folder's index");
+  app.add_option("--threads", *threads, "dataset: piles generated in parallel (default: all cores)")
+      ->check(CLI::NonNegativeNumber);
+  app.add_flag("--progress", *progress, "show a progress bar on stderr even when it is not a terminal");
+
+  return [=] {
+    GenerateOptions o = *opts;
+    for (const IntervalFlag& f : *intervals)
+      if (!f.text.empty()) *f.target = parseInterval(f.name, f.text);
+    o = *opts;
+    o.base = pileBaseFromString(*container);
+    o.physics.contact_normal = contactNormalFromString(*contact_normal);
+    const bool dataset = *count > 0 || !seed_range->empty() || !out_dir->empty();
+    std::vector<PileKind> kinds;
+    try {
+      if (*kind == "all") {
+        kinds = {PileKind::kBox, PileKind::kCylinder, PileKind::kBarrel, PileKind::kMix};
+      } else {
+        size_t start = 0;
+        while (true) {
+          const size_t comma = kind->find(',', start);
+          kinds.push_back(pileKindFromString(kind->substr(start, comma == std::string::npos ? comma : comma - start)));
+          if (comma == std::string::npos) break;
+          start = comma + 1;
+        }
+      }
+    } catch (const std::invalid_argument& e) {
+      badOption("--kind", e.what());
+    }
+    PileSizes sizes;
+    try {
+      sizes = parsePileSizes(*objects);
+      validate(o);
+    } catch (const std::invalid_argument& e) {
+      badOption("", e.what());
+    }
+
+    if (!dataset) {
+      if (kinds.size() != 1) badOption("--kind", "one kind per pile (lists need --count or --out-dir)");
+      if (sizes.list.size() != 1) badOption("--objects", "one number per pile (lists need --count or --out-dir)");
+      o.kind = kinds.front();
+      o.objects = sizes.list.front();
+      ProgressBar bar(*progress, "settling");
+      o.progress = [&](int dropped, int total, double t) {
+        char note[64];
+        std::snprintf(note, sizeof note, "dropped, t = %.1f s", t);
+        bar.update(dropped, total, note);
+      };
+      const GeneratedPile pile = generatePile(o);
+      bar.finish();
+      writeJson(pile.json, *out);
+      if (!pile.stats.settled)
+        std::cerr << "unpile generate: the pile did not come to rest within " << o.settle_time << " s\n";
+      return 0;
+    }
+
+    if (out_dir->empty()) badOption("--out-dir", "a dataset (--count or --seed-range) needs an output folder");
+    if (!out->empty()) badOption("--out", "not used with --out-dir");
+    DatasetOptions d;
+    d.pile = o;
+    d.kinds = kinds;
+    d.sizes = sizes;
+    d.out_dir = *out_dir;
+    d.resume = *resume;
+    d.threads = *threads;
+    if (!seed_range->empty()) {
+      const size_t colon = seed_range->find(':');
+      try {
+        if (colon == std::string::npos) throw std::invalid_argument("");
+        size_t used_a = 0, used_b = 0;
+        const std::string a = seed_range->substr(0, colon), b = seed_range->substr(colon + 1);
+        d.first_seed = std::stoull(a, &used_a);
+        d.end_seed = std::stoull(b, &used_b);
+        if (used_a != a.size() || used_b != b.size() || d.end_seed <= d.first_seed) throw std::invalid_argument("");
+      } catch (const std::exception&) {
+        badOption("--seed-range", "expected A:B with A < B, got '" + *seed_range + "'");
+      }
+    } else {
+      d.first_seed = o.seed;
+      d.end_seed = o.seed + static_cast<std::uint64_t>(*count > 0 ? *count : 1);
+    }
+    ProgressBar bar(*progress, "piles");
+    d.progress = [&](int done, int total, const std::string& file) { bar.update(done, total, file); };
+    const nlohmann::json index = writeDataset(d);
+    bar.finish();
+    int failed = 0, unsettled = 0;
+    for (const nlohmann::json& e : index["piles"]) {
+      if (e["file"].is_null()) ++failed;
+      else if (!e.value("settled", true)) ++unsettled;
+    }
+    std::cerr << "unpile generate: " << index["piles"].size() << " piles in " << *out_dir << "/index.json";
+    if (unsettled) std::cerr << ", " << unsettled << " not settled";
+    if (failed) std::cerr << ", " << failed << " failed (see index.json)";
+    std::cerr << "\n";
+    return 0;
+  };
+}
+
+Action addOracle(CLI::App& app) {
+  auto scene = std::make_shared<std::string>();
+  auto out = std::make_shared<std::string>();
+  auto flags = std::make_shared<OracleFlags>();
+  auto agree = std::make_shared<bool>(false);
+  auto format = std::make_shared<std::string>("json");
+  auto analysis = std::make_shared<AnalysisOptions>();
+  app.add_option("scene", *scene, "settled scene file, or - for stdin")->required();
+  app.add_option("--out", *out, "write the report here instead of stdout");
+  app.add_flag("--agree", *agree, "also run analyze (local and cascade) and report the agreement, as `unpile agree`");
+  app.add_option("--format", *format, "with --agree: json (default) or table")->check(CLI::IsMember({"json", "table"}));
+  addOracleOptions(app, *flags);
+  addAnalysisOptions(app, *analysis);
+  return [=] {
+    OracleOptions o = resolved(*flags);
+    ProgressBar bar(flags->progress, "removals");
+    o.progress = [&](int done, int total) { bar.update(done, total); };
+    if (*agree) {
+      const std::vector<PileAgreement> piles = {agreeOne(*scene, *analysis, o)};
+      bar.finish();
+      if (*format == "table") writeText(agreementTable(piles), *out);
+      else writeJson(agreementJson(piles), *out);
+      return 0;
+    }
+    const SceneDocument doc = readScene(*scene);
+    const OracleResult result = runOracle(doc.scene, o);
+    bar.finish();
+    writeJson(oracleJson(doc.scene, result, o), *out);
+    return 0;
+  };
+}
+
+Action addAgree(CLI::App& app) {
+  auto inputs = std::make_shared<std::vector<std::string>>();
+  auto out = std::make_shared<std::string>();
+  auto format = std::make_shared<std::string>("json");
+  auto merge = std::make_shared<bool>(false);
+  auto listed = std::make_shared<int>(200);
+  auto flags = std::make_shared<OracleFlags>();
+  auto analysis = std::make_shared<AnalysisOptions>();
+  app.add_option("scenes", *inputs, "settled scene files, or a dataset's index.json")->required();
+  app.add_option("--out", *out, "write the report here instead of stdout");
+  app.add_option("--format", *format, "json (default) or table (confusion matrices and disagreements)")
+      ->check(CLI::IsMember({"json", "table"}));
+  app.add_flag("--merge", *merge, "the inputs are agree reports (JSON): combine them without simulating");
+  app.add_option("--max-listed", *listed, "table: disagreements listed per analysis (default 200)")
+      ->check(CLI::NonNegativeNumber);
+  addOracleOptions(app, *flags);
+  addAnalysisOptions(app, *analysis);
+  return [=] {
+    std::vector<PileAgreement> piles;
+    if (*merge) {
+      for (const std::string& path : *inputs) {
+        std::ifstream in(path);
+        if (!in) throw InputError(path, "", "", "cannot open the file");
+        const nlohmann::json report = nlohmann::json::parse(in, nullptr, false);
+        if (report.is_discarded()) throw InputError(path, "", "", "unreadable JSON");
+        try {
+          for (PileAgreement& p : agreementFromJson(report)) piles.push_back(std::move(p));
+        } catch (const std::invalid_argument& e) {
+          throw InputError(path, "", "", e.what());
+        }
+      }
+    } else {
+      const std::vector<std::string> scenes = expandScenes(*inputs);
+      OracleOptions o = resolved(*flags);
+      ProgressBar bar(flags->progress, "piles");
+      for (size_t k = 0; k < scenes.size(); ++k) {
+        bar.update(static_cast<long>(k), static_cast<long>(scenes.size()), scenes[k]);
+        piles.push_back(agreeOne(scenes[k], *analysis, o));
+      }
+      bar.update(static_cast<long>(scenes.size()), static_cast<long>(scenes.size()));
+      bar.finish();
+    }
+    if (*format == "table") writeText(agreementTable(piles, *listed), *out);
+    else writeJson(agreementJson(piles), *out);
+    return 0;
+  };
+}
+
+}  // namespace unpile::cli

@@ -1,0 +1,67 @@
+#pragma once
+// Agreement between the support analysis (`analyze`, both analyses) and the
+// simulated removal ground truth (`oracle`) on the same piles: per removal
+// (safe vs unsafe) and per ordered pair (SUPP(Z, X) vs "X moved when Z was
+// removed"), as confusion matrices, with the disagreeing removals listed.
+// Positive means "unsafe" / "supports" / "moved"; the analysis is the
+// prediction and the oracle the truth.
+#include <unpile/decision/decision.hpp>
+#include <unpile/simulation/oracle.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+#include <vector>
+
+namespace unpile {
+
+struct Confusion {
+  long tp = 0;  // analysis positive, oracle positive
+  long fp = 0;  // analysis positive, oracle negative
+  long fn = 0;  // analysis negative, oracle positive
+  long tn = 0;  // both negative
+  void add(bool analysis, bool oracle);
+  Confusion& operator+=(const Confusion& c);
+  long total() const { return tp + fp + fn + tn; }
+  double accuracy() const;   // (tp + tn) / total; 1 when empty
+  double precision() const;  // tp / (tp + fp); 1 when nothing predicted
+  double recall() const;     // tp / (tp + fn); 1 when nothing to find
+};
+
+// A removal on which the analysis and the oracle differ.
+struct Disagreement {
+  std::string removed;
+  std::vector<std::string> analysis;  // what the analysis says loses rest
+  std::vector<std::string> oracle;    // what moved in simulation
+  double max_translation = 0.0;       // oracle: largest deviation from the control run (m, deg)
+  double max_rotation_deg = 0.0;
+};
+
+struct AnalysisAgreement {
+  bool equilibrium = true;  // the analysis found the pile able to stand as given
+  Confusion removal, pair;
+  std::vector<Disagreement> disagreements;
+};
+
+struct PileAgreement {
+  std::string scene;           // file name
+  std::string kind;            // generation.kind, or "-" for scenes not generated
+  int objects = 0;             // movable objects
+  std::vector<std::string> control_moved;  // objects that moved with nothing removed
+  AnalysisAgreement local, cascade;
+};
+
+// Compares both analyses with the oracle for one pile; `kind` labels it.
+PileAgreement comparePile(const std::string& scene_name, const std::string& kind, const Scene& scene,
+                          const SceneAnalysis& local, const SceneAnalysis& cascade, const OracleResult& oracle);
+
+// Report: per-pile records, totals, and totals by kind and by size. Totals are
+// always recomputed from the per-pile records, so reports merge by
+// concatenating their "piles" (agreementFromJson).
+nlohmann::json agreementJson(const std::vector<PileAgreement>& piles);
+std::vector<PileAgreement> agreementFromJson(const nlohmann::json& report);  // throws std::invalid_argument
+// Confusion matrices and rates per analysis, a summary by kind and size, and the
+// disagreements (at most `max_listed`).
+std::string agreementTable(const std::vector<PileAgreement>& piles, int max_listed = 200);
+
+}  // namespace unpile

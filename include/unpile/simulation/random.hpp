@@ -1,0 +1,44 @@
+#pragma once
+// Seeded random draws that give the same numbers with every standard library:
+// std::mt19937_64 is fully specified, the std distributions are not, so the
+// transforms of its raw 64-bit output are our own.
+#include <unpile/core/types.hpp>
+
+#include <cmath>
+#include <cstdint>
+#include <numbers>
+#include <random>
+
+namespace unpile {
+
+// SplitMix64 (Steele, Lea, Flood 2014): decorrelates nearby seeds, e.g. to derive
+// independent streams from one seed.
+constexpr std::uint64_t splitmix64(std::uint64_t x) {
+  x += 0x9e3779b97f4a7c15ULL;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
+  return x ^ (x >> 31);
+}
+
+class Random {
+ public:
+  explicit Random(std::uint64_t seed) : engine_(seed) {}
+
+  // Uniform in [0, 1): the top 53 bits of one engine output.
+  double uniform() { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }
+  // Uniform in [lo, hi] (lo when lo == hi).
+  double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
+  // Uniform integer in [0, n), n > 0 (multiply-shift; bias below 2^-53 * n).
+  int index(int n) { return static_cast<int>(uniform() * n); }
+  // Uniformly distributed rotation (Shoemake 1992, "Uniform random rotations").
+  Quat rotation() {
+    const double u1 = uniform(), u2 = 2.0 * std::numbers::pi * uniform(), u3 = 2.0 * std::numbers::pi * uniform();
+    const double a = std::sqrt(1.0 - u1), b = std::sqrt(u1);
+    return Quat(a * std::cos(u2), a * std::sin(u2), b * std::sin(u3), b * std::cos(u3)).normalized();  // (w, x, y, z)
+  }
+
+ private:
+  std::mt19937_64 engine_;
+};
+
+}  // namespace unpile

@@ -1,0 +1,204 @@
+#include <unpile/simulation/oracle.hpp>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <exception>
+#include <memory>
+#include <mutex>
+#include <numbers>
+#include <stdexcept>
+#include <thread>
+
+namespace unpile {
+namespace {
+
+// Poses of every object at the sampled instants of one run.
+struct Trace {
+  std::vector<Vec3List> com;             // [sample][object], centre of mass in the world
+  std::vector<std::vector<Quat>> q;      // [sample][object], orientation
+  std::vector<Isometry3> final_poses;
+  double time = 0.0;
+};
+
+double angleDeg(const Quat& a, const Quat& b) {
+  const double d = std::min(1.0, std::abs(a.dot(b)));
+  return 2.0 * std::acos(d) * 180.0 / std::numbers::pi;
+}
+
+class Runner {
+ public:
+  Runner(const Scene& scene, const OracleOptions& o) : scene_(scene), o_(o) {
+    for (const SceneObject& obj : scene.objects) materials_.push_back(nominalMaterial(obj));
+    const double dt = o.physics.time_step;
+    sample_steps_ = std::max(1L, std::lround(o.sample_interval / dt));
+    const double sample_dt = static_cast<double>(sample_steps_) * dt;
+    samples_ = std::max(1L, static_cast<long>(std::ceil(o.duration / sample_dt - 1e-9)));
+    min_samples_ = static_cast<long>(std::ceil(o.min_time / sample_dt - 1e-9));
+  }
+
+  // task -1: the control run; otherwise the object removed.
+  Trace run(PhysicsWorld& world, int removed) const {
+    const int n = static_cast<int>(scene_.objects.size());
+    std::vector<char> present(n, 1);
+    if (removed >= 0) present[removed] = 0;
+    world.reset(present);
+    Trace t;
+    record(world, t, removed);
+    RestMonitor monitor(o_.rest);
+    for (long s = 1; s <= samples_; ++s) {
+      for (long k = 0; k < sample_steps_; ++k) {
+        world.step();
+        monitor.update(world);
+      }
+      record(world, t, removed);
+      if (removed >= 0 && o_.early_exit && s >= min_samples_ && monitor.atRest()) break;
+    }
+    t.time = world.time();
+    for (int i = 0; i < n; ++i) t.final_poses.push_back(i == removed ? scene_.objects[i].X_WO : world.pose(i));
+    return t;
+  }
+
+ private:
+  void record(const PhysicsWorld& world, Trace& t, int removed) const {
+    const int n = static_cast<int>(scene_.objects.size());
+    Vec3List com(n);
+    std::vector<Quat> q(n);
+    for (int i = 0; i < n; ++i) {
+      const Isometry3 X = i == removed ? scene_.objects[i].X_WO : world.pose(i);
+      com[i] = X * scene_.objects[i].shape.centroid();
+      q[i] = Quat(X.linear());
+    }
+    t.com.push_back(std::move(com));
+    t.q.push_back(std::move(q));
+  }
+
+ public:
+  const Scene& scene_;
+  const OracleOptions& o_;
+  std::vector<BodyMaterial> materials_;
+  long sample_steps_ = 1, samples_ = 1, min_samples_ = 0;
+};
+
+}  // namespace
+
+OracleResult runOracle(const Scene& scene, const OracleOptions& o) {
+  if (!(o.duration > 0.0) || !(o.sample_interval > 0.0) || !(o.translation_threshold > 0.0) ||
+      !(o.rotation_threshold_deg > 0.0) || o.min_time < 0.0)
+    throw std::invalid_argument("oracle: duration, sample interval and thresholds must be positive");
+  const Runner runner(scene, o);
+  std::vector<int> tasks = {-1};
+  for (size_t i = 0; i < scene.objects.size(); ++i)
+    if (!scene.objects[i].is_static) tasks.push_back(static_cast<int>(i));
+
+  std::vector<Trace> traces(tasks.size());
+  std::atomic<size_t> next{0};
+  std::mutex progress_mutex;
+  int done = 0;
+  std::exception_ptr failure;
+  auto worker = [&] {
+    try {
+      std::unique_ptr<PhysicsWorld> world;
+      for (size_t k = next++; k < tasks.size(); k = next++) {
+        if (!world || !o.reuse_world) world = std::make_unique<PhysicsWorld>(scene, runner.materials_, o.physics);
+        traces[k] = runner.run(*world, tasks[k]);
+        std::lock_guard<std::mutex> lock(progress_mutex);
+        ++done;
+        if (o.progress) o.progress(done, static_cast<int>(tasks.size()));
+      }
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(progress_mutex);
+      if (!failure) failure = std::current_exception();
+      next = tasks.size();
+    }
+  };
+  int threads = o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  threads = std::max(1, std::min<int>(threads, static_cast<int>(tasks.size())));
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
+  worker();
+  for (std::thread& t : pool) t.join();
+  if (failure) std::rethrow_exception(failure);
+
+  OracleResult result;
+  const Trace& control = traces[0];
+  const int n = static_cast<int>(scene.objects.size());
+  for (int i = 0; i < n; ++i) {
+    if (scene.objects[i].is_static) continue;
+    const double dp = (control.com.back()[i] - control.com.front()[i]).norm();
+    const double da = angleDeg(control.q.back()[i], control.q.front()[i]);
+    result.control_max_translation = std::max(result.control_max_translation, dp);
+    result.control_max_rotation_deg = std::max(result.control_max_rotation_deg, da);
+    if (dp > o.translation_threshold || da > o.rotation_threshold_deg) result.control_moved.push_back(i);
+  }
+  result.control_final_poses = control.final_poses;
+
+  for (size_t k = 1; k < tasks.size(); ++k) {
+    const Trace& t = traces[k];
+    RemovalOutcome r;
+    r.removed = tasks[k];
+    r.simulated_time = t.time;
+    r.final_poses = t.final_poses;
+    r.translation.assign(n, 0.0);
+    r.rotation_deg.assign(n, 0.0);
+    for (int i = 0; i < n; ++i) {
+      if (scene.objects[i].is_static || i == r.removed) continue;
+      double dp = 0.0, da = 0.0;
+      for (size_t s = 0; s < t.com.size(); ++s) {
+        dp = std::max(dp, (t.com[s][i] - control.com[s][i]).norm());
+        da = std::max(da, angleDeg(t.q[s][i], control.q[s][i]));
+      }
+      r.translation[i] = dp;
+      r.rotation_deg[i] = da;
+      r.max_translation = std::max(r.max_translation, dp);
+      r.max_rotation_deg = std::max(r.max_rotation_deg, da);
+      if (dp > o.translation_threshold || da > o.rotation_threshold_deg) r.moved.push_back(i);
+    }
+    result.removals.push_back(std::move(r));
+  }
+  return result;
+}
+
+nlohmann::json oracleJson(const Scene& scene, const OracleResult& result, const OracleOptions& o) {
+  auto ids = [&](const std::vector<int>& list) {
+    nlohmann::json a = nlohmann::json::array();
+    for (int i : list) a.push_back(scene.objects[i].id);
+    return a;
+  };
+  nlohmann::json removals = nlohmann::json::array();
+  for (const RemovalOutcome& r : result.removals) {
+    nlohmann::json displaced = nlohmann::json::array();
+    for (size_t i = 0; i < r.translation.size(); ++i)
+      if (r.translation[i] > 0.5 * o.translation_threshold || r.rotation_deg[i] > 0.5 * o.rotation_threshold_deg)
+        displaced.push_back(
+            {{"id", scene.objects[i].id}, {"translation", r.translation[i]}, {"rotation_deg", r.rotation_deg[i]}});
+    removals.push_back({{"removed", scene.objects[r.removed].id},
+                        {"moved", ids(r.moved)},
+                        {"max_translation", r.max_translation},
+                        {"max_rotation_deg", r.max_rotation_deg},
+                        {"simulated_time", r.simulated_time},
+                        {"displaced", displaced}});
+  }
+  return {{"removals", removals},
+          {"control",
+           {{"moved", ids(result.control_moved)},
+            {"max_translation", result.control_max_translation},
+            {"max_rotation_deg", result.control_max_rotation_deg}}},
+          {"oracle",
+           {{"duration", o.duration},
+            {"translation_threshold", o.translation_threshold},
+            {"rotation_threshold_deg", o.rotation_threshold_deg},
+            {"sample_interval", o.sample_interval},
+            {"early_exit", o.early_exit},
+            {"min_time", o.min_time},
+            {"rest",
+             {{"linear_speed", o.rest.linear_speed},
+              {"angular_speed_deg", o.rest.angular_speed_deg},
+              {"hold_time", o.rest.hold_time}}},
+            {"time_step", o.physics.time_step},
+            {"solver_iterations", o.physics.solver_iterations},
+            {"contact_normal", toString(o.physics.contact_normal)},
+            {"materials", "mass: mean of the scene's [min, max] (its single value when given); friction as given"}}}};
+}
+
+}  // namespace unpile

@@ -1,0 +1,125 @@
+// Removal ground truth by simulation on piles with known answers: the chain of
+// a stack, the two pillars of a bridge; and world reuse and threads that do not
+// change a single bit of the answer.
+#include <unpile/simulation/oracle.hpp>
+
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+namespace unpile {
+namespace {
+
+SceneObject box(const std::string& id, const Vec3& size, const Vec3& centre, bool is_static = false) {
+  SceneObject o;
+  o.id = id;
+  o.shape = Shape(ConvexPolyhedron::box(size));
+  o.X_WO.translation() = centre;
+  o.is_static = is_static;
+  o.mass_min = 5.0;
+  o.mass_max = 15.0;  // the oracle uses the mean, 10 kg
+  o.friction = 0.6;
+  return o;
+}
+
+std::vector<std::string> movedBy(const Scene& scene, const OracleResult& r, const std::string& removed) {
+  for (const RemovalOutcome& o : r.removals)
+    if (scene.objects[o.removed].id == removed) {
+      std::vector<std::string> ids;
+      for (int i : o.moved) ids.push_back(scene.objects[i].id);
+      return ids;
+    }
+  ADD_FAILURE() << "no removal of " << removed;
+  return {};
+}
+
+using Ids = std::vector<std::string>;
+
+Scene stack() {
+  Scene s;
+  s.objects = {box("floor", {4, 4, 0.1}, {0, 0, -0.05}, true), box("A", {0.5, 0.5, 0.4}, {0, 0, 0.2}),
+               box("B", {0.45, 0.45, 0.4}, {0.02, 0, 0.6}), box("C", {0.4, 0.4, 0.4}, {0.04, 0, 1.0})};
+  return s;
+}
+
+Scene bridge() {
+  Scene s;
+  s.objects = {box("floor", {4, 4, 0.1}, {0, 0, -0.05}, true), box("P1", {0.3, 0.3, 0.6}, {-0.5, 0, 0.3}),
+               box("P2", {0.3, 0.3, 0.6}, {0.5, 0, 0.3}), box("plank", {1.5, 0.4, 0.1}, {0, 0, 0.65})};
+  return s;
+}
+
+TEST(Oracle, StackIsAChain) {
+  const Scene s = stack();
+  const OracleResult r = runOracle(s);
+  ASSERT_EQ(r.removals.size(), 3u);
+  EXPECT_EQ(movedBy(s, r, "A"), (Ids{"B", "C"}));
+  EXPECT_EQ(movedBy(s, r, "B"), (Ids{"C"}));
+  EXPECT_EQ(movedBy(s, r, "C"), Ids{});
+  EXPECT_TRUE(r.control_moved.empty());
+  EXPECT_LT(r.control_max_translation, 0.002);
+}
+
+TEST(Oracle, BridgeNeedsBothPillars) {
+  const Scene s = bridge();
+  const OracleResult r = runOracle(s);
+  EXPECT_EQ(movedBy(s, r, "P1"), Ids{"plank"});
+  EXPECT_EQ(movedBy(s, r, "P2"), Ids{"plank"});
+  EXPECT_EQ(movedBy(s, r, "plank"), Ids{});
+}
+
+TEST(Oracle, EarlyExitOnlyShortensQuietRuns) {
+  const Scene s = stack();
+  const OracleResult r = runOracle(s);
+  for (const RemovalOutcome& o : r.removals) {
+    if (s.objects[o.removed].id == "C") EXPECT_LT(o.simulated_time, 1.0);  // nothing moves: stops early
+    else EXPECT_GT(o.simulated_time, 0.5);                                  // falls take their time
+  }
+  OracleOptions full;
+  full.early_exit = false;
+  const OracleResult f = runOracle(s, full);
+  for (const RemovalOutcome& o : f.removals) EXPECT_NEAR(o.simulated_time, 2.0, 1e-9);
+  for (size_t k = 0; k < r.removals.size(); ++k) EXPECT_EQ(r.removals[k].moved, f.removals[k].moved);
+}
+
+TEST(Oracle, ReusedWorldsAndThreadsGiveTheSameBits) {
+  Scene s = bridge();
+  s.objects.push_back(box("top", {0.3, 0.3, 0.3}, {0.3, 0.05, 0.85}));
+  s.objects.push_back(box("side", {0.3, 0.3, 0.5}, {1.2, 0.2, 0.25}));
+  OracleOptions reuse;
+  reuse.threads = 1;
+  OracleOptions rebuild = reuse;
+  rebuild.reuse_world = false;
+  OracleOptions parallel = reuse;
+  parallel.threads = 2;
+  const OracleResult a = runOracle(s, reuse), b = runOracle(s, rebuild), c = runOracle(s, parallel);
+  ASSERT_EQ(a.removals.size(), b.removals.size());
+  ASSERT_EQ(a.removals.size(), c.removals.size());
+  for (size_t k = 0; k < a.removals.size(); ++k) {
+    EXPECT_EQ(a.removals[k].moved, b.removals[k].moved);
+    EXPECT_EQ(a.removals[k].moved, c.removals[k].moved);
+    for (size_t i = 0; i < s.objects.size(); ++i) {
+      EXPECT_TRUE(a.removals[k].final_poses[i].matrix() == b.removals[k].final_poses[i].matrix());
+      EXPECT_TRUE(a.removals[k].final_poses[i].matrix() == c.removals[k].final_poses[i].matrix());
+    }
+  }
+}
+
+TEST(Oracle, ThresholdsAndJson) {
+  const Scene s = stack();
+  OracleOptions loose;
+  loose.translation_threshold = 5.0;
+  loose.rotation_threshold_deg = 179.0;
+  const OracleResult r = runOracle(s, loose);
+  for (const RemovalOutcome& o : r.removals) EXPECT_TRUE(o.moved.empty());
+  const nlohmann::json j = oracleJson(s, runOracle(s), OracleOptions{});
+  ASSERT_EQ(j["removals"].size(), 3u);
+  EXPECT_EQ(j["removals"][0]["removed"], "A");
+  EXPECT_EQ(j["removals"][0]["moved"], nlohmann::json({"B", "C"}));
+  EXPECT_EQ(j["oracle"]["translation_threshold"], 0.02);
+  EXPECT_THROW(runOracle(s, OracleOptions{.duration = 0.0}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace unpile
