@@ -88,7 +88,9 @@ TEST(Generate, WritesPrimitivesTrueMaterialsAndParameters) {
     ids.insert(e["id"].get<std::string>());
     const std::string type = e["shape"]["type"].get<std::string>();
     ++types[type];
-    if (type != "box") EXPECT_EQ(e["shape"]["segments"].get<int>(), 36);
+    if (type != "box") {
+      EXPECT_EQ(e["shape"]["segments"].get<int>(), 36);
+    }
     ASSERT_TRUE(e["mass"].is_number());
     EXPECT_GE(e["mass"].get<double>(), 10.0);
     EXPECT_LE(e["mass"].get<double>(), 20.0);
@@ -107,8 +109,11 @@ TEST(Generate, WritesPrimitivesTrueMaterialsAndParameters) {
   EXPECT_EQ(g["mass"], nlohmann::json({10.0, 20.0}));
   EXPECT_EQ(pile.json["container"]["type"], "iso20");
   // Masses in the scene are single values: min == max.
-  for (const SceneObject& s : pile.scene.objects)
-    if (!s.is_static) EXPECT_EQ(s.mass_min, s.mass_max);
+  for (const SceneObject& s : pile.scene.objects) {
+    if (!s.is_static) {
+      EXPECT_EQ(s.mass_min, s.mass_max);
+    }
+  }
   // Everything is inside the container or on the ground in front of its door.
   for (const SceneObject& s : pile.scene.objects) {
     if (s.is_static) continue;

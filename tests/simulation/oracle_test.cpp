@@ -73,8 +73,11 @@ TEST(Oracle, EarlyExitOnlyShortensQuietRuns) {
   const Scene s = stack();
   const OracleResult r = runOracle(s);
   for (const RemovalOutcome& o : r.removals) {
-    if (s.objects[o.removed].id == "C") EXPECT_LT(o.simulated_time, 1.0);  // nothing moves: stops early
-    else EXPECT_GT(o.simulated_time, 0.5);                                  // falls take their time
+    if (s.objects[o.removed].id == "C") {
+      EXPECT_LT(o.simulated_time, 1.0);  // nothing moves: stops early
+    } else {
+      EXPECT_GT(o.simulated_time, 0.5);  // falls take their time
+    }
   }
   OracleOptions full;
   full.early_exit = false;
@@ -118,7 +121,9 @@ TEST(Oracle, ThresholdsAndJson) {
   EXPECT_EQ(j["removals"][0]["removed"], "A");
   EXPECT_EQ(j["removals"][0]["moved"], nlohmann::json({"B", "C"}));
   EXPECT_EQ(j["oracle"]["translation_threshold"], 0.02);
-  EXPECT_THROW(runOracle(s, OracleOptions{.duration = 0.0}), std::invalid_argument);
+  OracleOptions zero;
+  zero.duration = 0.0;
+  EXPECT_THROW(runOracle(s, zero), std::invalid_argument);
 }
 
 }  // namespace
