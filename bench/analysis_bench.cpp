@@ -286,6 +286,7 @@ int dump(const char* path) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  unpile::retainLpWorkspace();  // as the CLI does
   for (int i = 1; i < argc; ++i)
     if (std::strncmp(argv[i], "--dump=", 7) == 0) return dump(argv[i] + 7);
   registerBenchmarks();

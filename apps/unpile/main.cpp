@@ -3,12 +3,14 @@
 #include "commands.hpp"
 
 #include <unpile/core/error.hpp>
+#include <unpile/statics/equilibrium.hpp>
 
 #include <iostream>
 #include <map>
 #include <string>
 
 int main(int argc, char** argv) {
+  unpile::retainLpWorkspace();  // analyze, plan, run and agree solve thousands of small LPs
   CLI::App app{"unpile: safe object extraction from piles (Mojtahedzadeh 2016)", "unpile"};
   app.set_version_flag("--version", std::string("unpile ") + UNPILE_VERSION);
   app.require_subcommand(1);

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 #include <random>
+#include <stdexcept>
+#include <vector>
 
 namespace unpile {
 namespace {
@@ -58,15 +60,33 @@ Scene stackedBoxPile(const StackedPileOptions& o) {
     return Piece::kBox;
   };
 
+  // Columns fill the floor from the back wall to the door; once every cell has
+  // one, further columns go on top of the existing ones, cycling in the same
+  // order, so a large pile grows upwards instead of spilling out of the door.
+  // Piles that fit on the floor are unchanged by this.
   const int columns_across = static_cast<int>(Iso20::kWidth / o.cell);
+  const int cells = columns_across * static_cast<int>(Iso20::kLength / o.cell);
+  struct ColumnTop {
+    double z = 0.0;
+    bool lying_below = false;
+  };
+  std::vector<ColumnTop> tops(cells);
   int placed = 0;
+  int placed_at_cycle_start = 0;
   for (int column = 0; placed < o.boxes; ++column) {
-    const int row = column / columns_across, across = column % columns_across;
+    if (column % cells == 0 && column > 0) {
+      if (placed == placed_at_cycle_start)
+        throw std::invalid_argument("stackedBoxPile: " + std::to_string(o.boxes) +
+                                    " objects do not fit under the container ceiling");
+      placed_at_cycle_start = placed;
+    }
+    const int cell = column % cells;
+    const int row = cell / columns_across, across = cell % columns_across;
     const double x = Iso20::kLength - o.cell * (row + 0.5);
     const double y = (across - 0.5 * (columns_across - 1)) * o.cell;
     const int height = 1 + static_cast<int>(rng() % o.max_per_column);
-    double z = 0.0;
-    bool lying_below = false;
+    double& z = tops[cell].z;
+    bool& lying_below = tops[cell].lying_below;
     for (int level = 0; level < height && placed < o.boxes; ++level) {
       const Piece piece = nextPiece(lying_below);
       SceneObject object;

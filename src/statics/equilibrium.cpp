@@ -18,22 +18,6 @@ namespace {
 
 constexpr double kResidualThreshold = 1e-6;  // N or N m: larger residuals mean the body cannot stand
 
-// CLP's factorization takes about 1 MB of work areas even for a 6-row LP and
-// frees them after every solve. With glibc's default (dynamic) thresholds that
-// memory goes back to the OS each time and is page-faulted in again by the next
-// LP, which made a small LP cost 5-6 times its solve. Raising the trim and mmap
-// thresholds once keeps such blocks in the heap for reuse (freed memory above
-// 32 MB still goes back). Results are unaffected; only where memory comes from.
-void retainLpWorkspace() {
-#if defined(__GLIBC__)
-  static std::once_flag once;
-  std::call_once(once, [] {
-    mallopt(M_MMAP_THRESHOLD, 8 << 20);
-    mallopt(M_TRIM_THRESHOLD, 32 << 20);
-  });
-#endif
-}
-
 // A fresh, silent CLP model. Building ClpSimplex's message tables dominates the
 // cost of constructing one for a small LP; copying a prototype copies them as
 // one block, and the copy starts from exactly the state of a new model.
@@ -59,6 +43,16 @@ bool isVertical(const Vec3& normal, const StaticsOptions& options) {
 }
 
 }  // namespace
+
+void retainLpWorkspace() {
+#if defined(__GLIBC__)
+  static std::once_flag once;
+  std::call_once(once, [] {
+    mallopt(M_MMAP_THRESHOLD, 8 << 20);
+    mallopt(M_TRIM_THRESHOLD, 32 << 20);
+  });
+#endif
+}
 
 std::vector<Act> actRelations(const std::vector<Contact>& contacts, const StaticsOptions& options) {
   std::vector<Act> acts;
@@ -139,7 +133,6 @@ EquilibriumSolver::EquilibriumSolver(const Scene& scene, const std::vector<Conta
                                      const StaticsOptions& options)
     : scene_(scene), contacts_(contacts), options_(options), contacts_of_(scene.objects.size()),
       memo_(std::make_shared<Memo>()) {
-  retainLpWorkspace();
   for (size_t k = 0; k < contacts_.size(); ++k) {
     const Contact& c = contacts_[k];
     contacts_of_[c.a].push_back(static_cast<int>(k));

@@ -48,6 +48,9 @@ struct StackedPileOptions {
 
 // Container walls first, then the objects (all movable), numbered in placement
 // order; with kind = kBox the same scene, byte for byte, as before kinds existed.
+// Columns fill the floor from the back wall; more objects than the floor's
+// columns hold go on top of those columns. Throws std::invalid_argument when the
+// objects do not fit under the container's ceiling.
 Scene stackedBoxPile(const StackedPileOptions& options);
 
 }  // namespace unpile

@@ -52,9 +52,17 @@ std::vector<Act> actRelations(const std::vector<Contact>& contacts, const Static
 //    few dozen pivots from there instead of hundreds from scratch.
 //  * leastResidualFailures is always solved from scratch, as built (its optimum
 //    need not be unique, and the failing set must not depend on the start).
-//  * On glibc, the first solver raises malloc's trim and mmap thresholds once
-//    (32 MB / 8 MB): CLP's factorization allocates about 1 MB per solve, which
-//    the default thresholds hand back to the OS and page-fault in again every LP.
+//  * Programs that solve many LPs should call retainLpWorkspace() once first.
+// Process-wide allocator tuning for programs that solve many small LPs; the
+// library never calls it itself. CLP's factorization allocates about 1 MB of work
+// areas per solve, even for a 6-row LP, and frees them after it; glibc's default
+// (dynamic) thresholds hand that memory back to the OS and page-fault it in again
+// for the next LP, which made a small LP cost 5-6 times its solve. On glibc this
+// raises the mmap and trim thresholds once (8 MB / 32 MB) so such blocks stay in
+// the heap. Results are unaffected; only where memory comes from. Elsewhere, a
+// no-op.
+void retainLpWorkspace();
+
 class EquilibriumSolver {
  public:
   EquilibriumSolver(const Scene& scene, const std::vector<Contact>& contacts, const StaticsOptions& options = {});
