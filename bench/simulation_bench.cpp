@@ -58,6 +58,7 @@ void BM_GenerateAndSettle(benchmark::State& state) {
 void BM_OracleVsAnalyze(benchmark::State& state) {
   const Scene& scene = settledPile(kindOf(state), static_cast<int>(state.range(1))).scene;
   const double removals = scene.movableCount();
+  retainLpWorkspace();  // as the CLI does
   OracleOptions oracle;
   oracle.threads = 1;
   AnalysisOptions local, cascade;

@@ -182,7 +182,7 @@ PileAgreement agreeOne(const std::string& path, const AnalysisOptions& analysis,
   const SceneAnalysis a_local = analyzeScene(doc.scene, local);
   const SceneAnalysis a_cascade = analyzeScene(doc.scene, cascade);
   const OracleResult truth = runOracle(doc.scene, oracle);
-  return comparePile(path, generationKind(doc), doc.scene, a_local, a_cascade, truth);
+  return comparePile(path, generationKind(doc), doc.scene, a_local, a_cascade, truth, oracle);
 }
 
 }  // namespace

@@ -9,6 +9,18 @@
 
 namespace unpile {
 
+std::string toString(DisagreementCause cause) {
+  switch (cause) {
+    case DisagreementCause::kUnstableAsGiven: return "unstable_as_given";
+    case DisagreementCause::kNudged: return "nudged";
+    case DisagreementCause::kKnockedOver: return "knocked_over";
+    case DisagreementCause::kHeldByAnalysis: return "held_by_analysis";
+    case DisagreementCause::kCrept: return "crept";
+    case DisagreementCause::kStayed: return "stayed";
+  }
+  return "?";
+}
+
 void Confusion::add(bool analysis, bool oracle) {
   if (analysis && oracle) ++tp;
   else if (analysis) ++fp;
@@ -30,9 +42,66 @@ double Confusion::recall() const { return tp + fn ? static_cast<double>(tp) / (t
 
 namespace {
 
-AnalysisAgreement compareOne(const Scene& scene, const SceneAnalysis& analysis, const OracleResult& oracle) {
+constexpr DisagreementCause kCauses[] = {
+    DisagreementCause::kUnstableAsGiven, DisagreementCause::kNudged, DisagreementCause::kKnockedOver,
+    DisagreementCause::kHeldByAnalysis,  DisagreementCause::kCrept,  DisagreementCause::kStayed};
+
+DisagreementCause causeFromString(const std::string& name) {
+  for (DisagreementCause c : kCauses)
+    if (toString(c) == name) return c;
+  throw std::invalid_argument("unknown disagreement cause '" + name + "'");
+}
+
+// Objects in contact, from the analysis' own contact network.
+std::vector<std::set<int>> touching(const Scene& scene, const SceneAnalysis& analysis) {
+  std::vector<std::set<int>> t(scene.objects.size());
+  for (const Contact& c : analysis.contacts) {
+    t[c.a].insert(c.b);
+    t[c.b].insert(c.a);
+  }
+  return t;
+}
+
+class PairSorter {
+ public:
+  PairSorter(const Scene& scene, const SceneAnalysis& analysis, const OracleOptions& thresholds)
+      : touching_(touching(scene, analysis)),
+        unstable_(analysis.support.unstable.begin(), analysis.support.unstable.end()),
+        thresholds_(thresholds) {}
+
+  // X moved when Z was removed; the analysis has X staying.
+  DisagreementCause missed(int z, int x, const std::set<int>& predicted, double translation, double rotation) const {
+    if (unstable_.count(x)) return DisagreementCause::kUnstableAsGiven;
+    if (translation < 2 * thresholds_.translation_threshold && rotation < 2 * thresholds_.rotation_threshold_deg)
+      return DisagreementCause::kNudged;
+    bool touches = touching_[x].count(z) > 0;
+    for (int y : predicted) touches = touches || touching_[x].count(y) > 0;
+    return touches ? DisagreementCause::kHeldByAnalysis : DisagreementCause::kKnockedOver;
+  }
+
+  // The analysis has X falling; it stayed.
+  DisagreementCause falseAlarm(double translation, double rotation) const {
+    const bool crept = translation > 0.5 * thresholds_.translation_threshold ||
+                       rotation > 0.5 * thresholds_.rotation_threshold_deg;
+    return crept ? DisagreementCause::kCrept : DisagreementCause::kStayed;
+  }
+
+ private:
+  std::vector<std::set<int>> touching_;
+  std::set<int> unstable_;
+  OracleOptions thresholds_;
+};
+
+double deviation(const std::vector<double>& per_object, int x) {
+  return static_cast<size_t>(x) < per_object.size() ? per_object[x] : 0.0;
+}
+
+AnalysisAgreement compareOne(const Scene& scene, const SceneAnalysis& analysis, const OracleResult& oracle,
+                             const OracleOptions& thresholds) {
   AnalysisAgreement a;
   a.equilibrium = analysis.support.equilibrium;
+  for (int u : analysis.support.unstable) a.unstable.push_back(scene.objects[u].id);
+  const PairSorter sorter(scene, analysis, thresholds);
   std::map<int, std::set<int>> predicted;
   for (const ObjectDecision& d : analysis.decision.objects) predicted[d.object] = {d.supports.begin(), d.supports.end()};
   std::vector<int> movable;
@@ -44,15 +113,21 @@ AnalysisAgreement compareOne(const Scene& scene, const SceneAnalysis& analysis, 
     a.removal.add(!supports.empty(), !moved.empty());
     for (int x : movable)
       if (x != r.removed) a.pair.add(supports.count(x) > 0, moved.count(x) > 0);
-    if (supports != moved) {
-      Disagreement d;
-      d.removed = scene.objects[r.removed].id;
-      for (int x : supports) d.analysis.push_back(scene.objects[x].id);
-      for (int x : moved) d.oracle.push_back(scene.objects[x].id);
-      d.max_translation = r.max_translation;
-      d.max_rotation_deg = r.max_rotation_deg;
-      a.disagreements.push_back(std::move(d));
+    if (supports == moved) continue;
+    Disagreement d;
+    d.removed = scene.objects[r.removed].id;
+    for (int x : supports) d.analysis.push_back(scene.objects[x].id);
+    for (int x : moved) d.oracle.push_back(scene.objects[x].id);
+    d.max_translation = r.max_translation;
+    d.max_rotation_deg = r.max_rotation_deg;
+    for (int x : movable) {
+      const bool said = supports.count(x) > 0, seen = moved.count(x) > 0;
+      if (said == seen) continue;
+      const double t = deviation(r.translation, x), q = deviation(r.rotation_deg, x);
+      d.pairs.push_back({scene.objects[x].id, seen ? sorter.missed(r.removed, x, supports, t, q) : sorter.falseAlarm(t, q),
+                         t, q});
     }
+    a.disagreements.push_back(std::move(d));
   }
   return a;
 }
@@ -73,13 +148,20 @@ Confusion confusionFromJson(const nlohmann::json& j) {
 
 nlohmann::json analysisJson(const AnalysisAgreement& a) {
   nlohmann::json list = nlohmann::json::array();
-  for (const Disagreement& d : a.disagreements)
+  for (const Disagreement& d : a.disagreements) {
+    nlohmann::json pairs = nlohmann::json::array();
+    for (const PairDisagreement& p : d.pairs)
+      pairs.push_back({{"id", p.id}, {"cause", toString(p.cause)}, {"translation", p.translation},
+                       {"rotation_deg", p.rotation_deg}});
     list.push_back({{"removed", d.removed},
                     {"analysis", d.analysis},
                     {"oracle", d.oracle},
                     {"max_translation", d.max_translation},
-                    {"max_rotation_deg", d.max_rotation_deg}});
+                    {"max_rotation_deg", d.max_rotation_deg},
+                    {"pairs", pairs}});
+  }
   return {{"equilibrium", a.equilibrium},
+          {"unstable", a.unstable},
           {"removal", confusionJson(a.removal)},
           {"pair", confusionJson(a.pair)},
           {"disagreements", list}};
@@ -88,6 +170,7 @@ nlohmann::json analysisJson(const AnalysisAgreement& a) {
 AnalysisAgreement analysisFromJson(const nlohmann::json& j) {
   AnalysisAgreement a;
   a.equilibrium = j.at("equilibrium").get<bool>();
+  a.unstable = j.value("unstable", std::vector<std::string>{});
   a.removal = confusionFromJson(j.at("removal"));
   a.pair = confusionFromJson(j.at("pair"));
   for (const nlohmann::json& d : j.at("disagreements")) {
@@ -97,6 +180,9 @@ AnalysisAgreement analysisFromJson(const nlohmann::json& j) {
     x.oracle = d.at("oracle").get<std::vector<std::string>>();
     x.max_translation = d.value("max_translation", 0.0);
     x.max_rotation_deg = d.value("max_rotation_deg", 0.0);
+    for (const nlohmann::json& p : d.value("pairs", nlohmann::json::array()))
+      x.pairs.push_back({p.at("id").get<std::string>(), causeFromString(p.at("cause").get<std::string>()),
+                         p.value("translation", 0.0), p.value("rotation_deg", 0.0)});
     a.disagreements.push_back(std::move(x));
   }
   return a;
@@ -107,6 +193,7 @@ struct Totals {
   long removals = 0, pairs = 0;
   Confusion removal[2], pair[2];
   int not_in_equilibrium[2] = {0, 0};
+  std::map<DisagreementCause, long> causes[2];
   void add(const PileAgreement& p) {
     ++piles;
     const AnalysisAgreement* a[2] = {&p.local, &p.cascade};
@@ -116,15 +203,25 @@ struct Totals {
       removal[k] += a[k]->removal;
       pair[k] += a[k]->pair;
       if (!a[k]->equilibrium) ++not_in_equilibrium[k];
+      for (const Disagreement& d : a[k]->disagreements)
+        for (const PairDisagreement& x : d.pairs) ++causes[k][x.cause];
     }
+  }
+  long count(int k, DisagreementCause c) const {
+    const auto it = causes[k].find(c);
+    return it == causes[k].end() ? 0 : it->second;
   }
   nlohmann::json json() const {
     nlohmann::json j = {{"piles", piles}, {"removals", removals}, {"pairs", pairs}};
     const char* names[2] = {"local", "cascade"};
-    for (int k = 0; k < 2; ++k)
+    for (int k = 0; k < 2; ++k) {
+      nlohmann::json by_cause = nlohmann::json::object();
+      for (DisagreementCause c : kCauses) by_cause[toString(c)] = count(k, c);
       j[names[k]] = {{"removal", confusionJson(removal[k])},
                      {"pair", confusionJson(pair[k])},
-                     {"not_in_equilibrium", not_in_equilibrium[k]}};
+                     {"not_in_equilibrium", not_in_equilibrium[k]},
+                     {"pair_disagreements_by_cause", by_cause}};
+    }
     return j;
   }
 };
@@ -174,14 +271,15 @@ void matrices(std::ostringstream& out, const char* title, const Confusion c[2], 
 }  // namespace
 
 PileAgreement comparePile(const std::string& scene_name, const std::string& kind, const Scene& scene,
-                          const SceneAnalysis& local, const SceneAnalysis& cascade, const OracleResult& oracle) {
+                          const SceneAnalysis& local, const SceneAnalysis& cascade, const OracleResult& oracle,
+                          const OracleOptions& oracle_options) {
   PileAgreement p;
   p.scene = scene_name;
   p.kind = kind;
   p.objects = scene.movableCount();
   for (int i : oracle.control_moved) p.control_moved.push_back(scene.objects[i].id);
-  p.local = compareOne(scene, local, oracle);
-  p.cascade = compareOne(scene, cascade, oracle);
+  p.local = compareOne(scene, local, oracle, oracle_options);
+  p.cascade = compareOne(scene, cascade, oracle, oracle_options);
   return p;
 }
 
@@ -252,6 +350,16 @@ std::string agreementTable(const std::vector<PileAgreement>& piles, int max_list
         << pad(fixed(t.removal[0].accuracy()), 9) << pad(fixed(t.removal[1].accuracy()), 9)
         << pad(fixed(t.pair[0].precision()), 10) << pad(fixed(t.pair[1].precision()), 9)
         << pad(fixed(t.pair[0].recall()), 9) << pad(fixed(t.pair[1].recall()), 9) << "\n";
+  out << "\n";
+
+  out << "ordered pairs that disagree, by cause (docs/evaluation.md)" << pad("local", 10) << pad("cascade", 10)
+      << "\n";
+  for (DisagreementCause c : kCauses) {
+    if (c == kCauses[0]) out << "  missed: X moved, the analysis has it staying\n";
+    if (c == DisagreementCause::kCrept) out << "  false alarm: the analysis has X falling, it stayed\n";
+    out << pad("    " + toString(c), 58, false) << pad(std::to_string(total.count(0, c)), 10)
+        << pad(std::to_string(total.count(1, c)), 10) << "\n";
+  }
   out << "\n";
 
   const char* names[2] = {"local", "cascade"};

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -93,6 +94,70 @@ TEST(Agreement, MissedRemovalIsAFalseNegative) {
   EXPECT_EQ(p.local.removal.tn, 1);
   EXPECT_EQ(p.local.pair.fn, 2);
   EXPECT_DOUBLE_EQ(p.local.removal.recall(), 0.0);
+}
+
+// Removal outcomes with each object's deviation from the control run.
+RemovalOutcome removal(int removed, std::vector<int> moved, std::vector<double> translation,
+                       std::vector<double> rotation_deg) {
+  RemovalOutcome o;
+  o.removed = removed;
+  o.moved = std::move(moved);
+  o.translation = std::move(translation);
+  o.rotation_deg = std::move(rotation_deg);
+  return o;
+}
+
+Contact touch(int a, int b) {
+  Contact c;
+  c.a = a;
+  c.b = b;
+  return c;
+}
+
+std::map<std::string, DisagreementCause> causesOf(const AnalysisAgreement& a) {
+  std::map<std::string, DisagreementCause> causes;
+  for (const Disagreement& d : a.disagreements)
+    for (const PairDisagreement& p : d.pairs) causes[d.removed + ">" + p.id] = p.cause;
+  return causes;
+}
+
+TEST(Agreement, SortsDisagreementsByCause) {
+  const Scene s = threeBoxes();  // B rests on A; A and C on the floor
+  SceneAnalysis local = analysisWith({{3}, {}, {}});
+  local.contacts = {touch(1, 0), touch(2, 1), touch(3, 0)};
+  OracleResult oracle;
+  oracle.removals = {removal(1, {2}, {0, 0, 0.5, 0.015}, {0, 0, 30, 0}),   // B falls off; C crept
+                     removal(2, {3}, {0, 0, 0, 0.3}, {0, 0, 0, 20}),       // C, far away, moved a lot
+                     removal(3, {1}, {0, 0.03, 0, 0}, {0, 1, 0, 0})};      // A pushed by 3 cm
+  const AnalysisAgreement a = comparePile("p", "box", s, local, local, oracle).local;
+  const std::map<std::string, DisagreementCause> expected = {{"A>B", DisagreementCause::kHeldByAnalysis},
+                                                             {"A>C", DisagreementCause::kCrept},
+                                                             {"B>C", DisagreementCause::kKnockedOver},
+                                                             {"C>A", DisagreementCause::kNudged}};
+  EXPECT_EQ(causesOf(a), expected);
+
+  // The same pile when the analysis finds B unable to rest as given.
+  local.support.equilibrium = false;
+  local.support.unstable = {2};
+  const AnalysisAgreement u = comparePile("p", "box", s, local, local, oracle).local;
+  EXPECT_EQ(causesOf(u).at("A>B"), DisagreementCause::kUnstableAsGiven);
+  EXPECT_EQ(u.unstable, std::vector<std::string>{"B"});
+  EXPECT_EQ(causesOf(u).at("C>A"), DisagreementCause::kNudged);
+
+  const nlohmann::json j = agreementJson({comparePile("p", "box", s, local, local, oracle)});
+  EXPECT_EQ(j["total"]["local"]["pair_disagreements_by_cause"]["unstable_as_given"], 1);
+  EXPECT_EQ(j["total"]["local"]["pair_disagreements_by_cause"]["knocked_over"], 1);
+  EXPECT_EQ(agreementJson(agreementFromJson(j)).dump(), j.dump());  // causes survive a merge
+}
+
+TEST(Agreement, FalseAlarmThatStayedPut) {
+  const Scene s = threeBoxes();
+  const SceneAnalysis local = analysisWith({{}, {}, {1}});  // "removing C drops A"
+  OracleResult oracle;
+  oracle.removals = {removal(1, {}, {0, 0, 0, 0}, {0, 0, 0, 0}), removal(2, {}, {0, 0, 0, 0}, {0, 0, 0, 0}),
+                     removal(3, {}, {0, 0.001, 0, 0}, {0, 0.2, 0, 0})};
+  const AnalysisAgreement a = comparePile("p", "box", s, local, local, oracle).local;
+  EXPECT_EQ(causesOf(a), (std::map<std::string, DisagreementCause>{{"C>A", DisagreementCause::kStayed}}));
 }
 
 TEST(Agreement, ReportsMergeByConcatenation) {

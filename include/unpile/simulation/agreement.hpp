@@ -28,6 +28,28 @@ struct Confusion {
   double recall() const;     // tp / (tp + fn); 1 when nothing to find
 };
 
+// Why an ordered pair (Z, X) disagrees: a first sorting of each case from what
+// the analysis and the oracle saw, so that the disagreements can be counted by
+// kind (docs/evaluation.md).
+enum class DisagreementCause {
+  // Missed: X moved when Z was removed, the analysis has it staying.
+  kUnstableAsGiven,  // the analysis finds X cannot rest even before the removal, so discounts it
+  kNudged,           // X moved less than twice a threshold: pushed rather than fallen
+  kKnockedOver,      // X touches neither Z nor anything the analysis has falling
+  kHeldByAnalysis,   // X touches Z or a predicted faller: the LP finds forces that the simulation did not
+  // False alarm: the analysis has X falling, it stayed.
+  kCrept,            // X moved more than half a threshold, but less than one
+  kStayed,           // X hardly moved
+};
+std::string toString(DisagreementCause cause);
+
+struct PairDisagreement {
+  std::string id;  // X
+  DisagreementCause cause = DisagreementCause::kStayed;
+  double translation = 0.0;   // oracle: X's largest deviation from the control run, m
+  double rotation_deg = 0.0;  // ... and deg
+};
+
 // A removal on which the analysis and the oracle differ.
 struct Disagreement {
   std::string removed;
@@ -35,10 +57,12 @@ struct Disagreement {
   std::vector<std::string> oracle;    // what moved in simulation
   double max_translation = 0.0;       // oracle: largest deviation from the control run (m, deg)
   double max_rotation_deg = 0.0;
+  std::vector<PairDisagreement> pairs;  // the objects in one list and not the other
 };
 
 struct AnalysisAgreement {
-  bool equilibrium = true;  // the analysis found the pile able to stand as given
+  bool equilibrium = true;            // the analysis found the pile able to stand as given
+  std::vector<std::string> unstable;  // when not: the objects it finds cannot
   Confusion removal, pair;
   std::vector<Disagreement> disagreements;
 };
@@ -51,9 +75,11 @@ struct PileAgreement {
   AnalysisAgreement local, cascade;
 };
 
-// Compares both analyses with the oracle for one pile; `kind` labels it.
+// Compares both analyses with the oracle for one pile; `kind` labels it. The
+// oracle's thresholds sort the disagreements (DisagreementCause).
 PileAgreement comparePile(const std::string& scene_name, const std::string& kind, const Scene& scene,
-                          const SceneAnalysis& local, const SceneAnalysis& cascade, const OracleResult& oracle);
+                          const SceneAnalysis& local, const SceneAnalysis& cascade, const OracleResult& oracle,
+                          const OracleOptions& oracle_options = {});
 
 // Report: per-pile records, totals, and totals by kind and by size. Totals are
 // always recomputed from the per-pile records, so reports merge by
