@@ -46,7 +46,8 @@ unpile_module(geometry
   PRIVATE Qhull::qhull_r)
 
 unpile_module(scene
-  SOURCES src/scene/scene.cpp src/scene/container.cpp src/scene/overlaps.cpp src/scene/stacked_pile.cpp
+  SOURCES src/scene/scene.cpp src/scene/container.cpp src/scene/overlaps.cpp src/scene/pile_kind.cpp
+          src/scene/stacked_pile.cpp
   PUBLIC unpile::geometry)
 
 unpile_module(io

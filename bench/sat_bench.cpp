@@ -11,7 +11,7 @@
 // Sets: overlapping box-box, cylinder-cylinder, barrel-barrel (36-gons) and
 // box-cylinder, placed at random (often deep) and again at shallow depths of at
 // most 2 cm (as in pose refinement); separated box-box and barrel-barrel
-// (early exit; Bullet stops after GJK).
+// (early exit; Bullet stops after GJK); and overlapping upright cylinders.
 // Bullet's boxes are btBoxShape (its fastest box support); the 36-gons are
 // btConvexHullShape of exactly our vertices. Results: docs/benchmarks.md.
 #include <unpile/geometry/sat.hpp>
@@ -135,8 +135,10 @@ enum class Placement {
   kApart,        // apart, with overlapping bounding boxes (no trivial AABB reject)
 };
 
-// 1024 pose pairs drawn from 16 random shapes of each kind.
-PairSet makeSet(Kind kind_A, Kind kind_B, Placement placement, std::uint64_t seed) {
+// 1024 pose pairs drawn from 16 random shapes of each kind; `upright` turns
+// them about the vertical only (as cylinders stand in a pile), where many
+// faces and edges of A and B are parallel.
+PairSet makeSet(Kind kind_A, Kind kind_B, Placement placement, std::uint64_t seed, bool upright = false) {
   Random random(seed);
   PairSet set;
   set.bodies_A = makeBodies(kind_A, random, 16);
@@ -146,8 +148,12 @@ PairSet makeSet(Kind kind_A, Kind kind_B, Placement placement, std::uint64_t see
     const Body& a = set.bodies_A[random.index(16)];
     const Body& b = set.bodies_B[random.index(16)];
     Isometry3 X_WA = Isometry3::Identity(), X_WB = Isometry3::Identity();
-    X_WA.linear() = random.rotation();
-    X_WB.linear() = random.rotation();
+    const auto orientation = [&] {
+      return upright ? Mat3(Eigen::AngleAxisd(random.uniform(0, 2 * std::numbers::pi), Vec3::UnitZ()))
+                     : random.rotation();
+    };
+    X_WA.linear() = orientation();
+    X_WB.linear() = orientation();
     X_WA.translation() = random.inBall(1.0);
     const double reach = a.radius + b.radius;
     X_WB.translation() = X_WA.translation() + random.inBall(overlapping ? 0.9 * reach : 1.5 * reach);
@@ -166,10 +172,10 @@ PairSet makeSet(Kind kind_A, Kind kind_B, Placement placement, std::uint64_t see
   return set;
 }
 
-#define UNPILE_PAIR_SET(name, kind_A, kind_B, placement, seed) \
-  const PairSet& name() {                                      \
-    static const PairSet s = makeSet(kind_A, kind_B, placement, seed); \
-    return s;                                                  \
+#define UNPILE_PAIR_SET(name, ...)                  \
+  const PairSet& name() {                           \
+    static const PairSet s = makeSet(__VA_ARGS__);  \
+    return s;                                       \
   }
 UNPILE_PAIR_SET(boxBox, Kind::kBox, Kind::kBox, Placement::kOverlapping, 1)
 UNPILE_PAIR_SET(cylCyl, Kind::kCylinder, Kind::kCylinder, Placement::kOverlapping, 2)
@@ -180,6 +186,7 @@ UNPILE_PAIR_SET(cylCylShallow, Kind::kCylinder, Kind::kCylinder, Placement::kSha
 UNPILE_PAIR_SET(barrelBarrelShallow, Kind::kBarrel, Kind::kBarrel, Placement::kShallow, 9)
 UNPILE_PAIR_SET(boxBoxApart, Kind::kBox, Kind::kBox, Placement::kApart, 5)
 UNPILE_PAIR_SET(barrelBarrelApart, Kind::kBarrel, Kind::kBarrel, Placement::kApart, 6)
+UNPILE_PAIR_SET(cylCylUpright, Kind::kCylinder, Kind::kCylinder, Placement::kOverlapping, 10, true)
 
 inline double sat(const Pair& p) { return penetration(p.a->hull, p.X_WA, p.b->hull, p.X_WB).depth; }
 
@@ -249,6 +256,7 @@ UNPILE_SAT_BENCH(cylCylShallow);
 UNPILE_SAT_BENCH(barrelBarrelShallow);
 UNPILE_SAT_BENCH(boxBoxApart);
 UNPILE_SAT_BENCH(barrelBarrelApart);
+UNPILE_SAT_BENCH(cylCylUpright);
 
 }  // namespace
 }  // namespace unpile

@@ -11,9 +11,12 @@ extern "C" {
 #include <cmath>
 #include <map>
 #include <numbers>
+#include <limits>
 #include <stdexcept>
 
 namespace unpile {
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 void addDistinctAxis(Vec3List& axes, const Vec3& axis) {
   for (const Vec3& a : axes)
@@ -137,18 +140,51 @@ ConvexPolyhedron ConvexPolyhedron::barrel(double radius, double radius_mid, doub
 }
 
 void ConvexPolyhedron::finish() {
-  std::map<std::pair<int, int>, int> seen;
+  std::map<std::pair<int, int>, int> edge_index;  // (a < b) -> index into edges_
   neighbours_.assign(vertices_.size(), {});
-  for (const Face& f : faces_) {
+  vertex_edges_.assign(vertices_.size(), {});
+  for (int face = 0; face < static_cast<int>(faces_.size()); ++face) {
+    const Face& f = faces_[face];
     addDistinctAxis(face_axes_, f.normal);
     for (size_t i = 0; i < f.vertices.size(); ++i) {
       int a = f.vertices[i], b = f.vertices[(i + 1) % f.vertices.size()];
       if (a > b) std::swap(a, b);
-      if (!seen.emplace(std::make_pair(a, b), 0).second) continue;
+      const auto [it, inserted] = edge_index.emplace(std::make_pair(a, b), static_cast<int>(edges_.size()));
+      if (!inserted) {  // the edge's second face: now its arc is known
+        EdgeArc& arc = edge_arcs_[it->second];
+        arc.face2 = face;
+        arc.axis = faces_[arc.face1].normal.cross(f.normal).normalized();
+        continue;
+      }
+      vertex_edges_[a].push_back(it->second);
+      vertex_edges_[b].push_back(it->second);
       edges_.emplace_back(a, b);
+      edge_arcs_.push_back({face, -1, Vec3::Zero()});
       neighbours_[a].push_back(b);
       neighbours_[b].push_back(a);
       addDistinctAxis(edge_directions_, (vertices_[b] - vertices_[a]).normalized());
+    }
+  }
+  // The face order: Prim's maximum spanning tree over shared edges, weighted by
+  // the alignment of the normals, so that each face's parent is a neighbour
+  // whose normal is as close as possible (and supports along the two are near).
+  std::vector<std::vector<int>> adjacent(faces_.size());
+  for (const EdgeArc& arc : edge_arcs_) {
+    adjacent[arc.face1].push_back(arc.face2);
+    adjacent[arc.face2].push_back(arc.face1);
+  }
+  std::vector<char> in_tree(faces_.size(), 0);
+  std::vector<std::pair<double, int>> link(faces_.size(), {-kInfinity, -1});  // best alignment to the tree, via
+  link[0] = {kInfinity, -1};
+  for (size_t added = 0; added < faces_.size(); ++added) {
+    int face = -1;
+    for (int f = 0; f < static_cast<int>(faces_.size()); ++f)
+      if (!in_tree[f] && (face < 0 || link[f].first > link[face].first)) face = f;
+    in_tree[face] = 1;
+    face_order_.emplace_back(face, link[face].second);
+    for (const int other : adjacent[face]) {
+      const double alignment = faces_[face].normal.dot(faces_[other].normal);
+      if (!in_tree[other] && alignment > link[other].first) link[other] = {alignment, face};
     }
   }
   // Volume and centroid from a fan of tetrahedra about an interior point.

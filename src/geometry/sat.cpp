@@ -2,9 +2,7 @@
 #include <unpile/geometry/tolerances.hpp>
 
 #include <algorithm>
-#include <array>
 #include <cmath>
-#include <cstddef>
 #include <limits>
 #include <vector>
 
@@ -94,223 +92,193 @@ int climb(const ConvexPolyhedron& P, const Vec3& u, int start) {
   }
 }
 
-// Radii of the largest balls inside P centred at c + t_k a (P's frame, a unit):
-// min over faces of offset - n.c - t_k n.a; negative where the centre is outside.
-template <std::size_t N>
-void innerRadii(const ConvexPolyhedron& P, const Vec3& a, const std::array<double, N>& t, std::array<double, N>& radii) {
-  radii.fill(kInfinity);
-  for (const Face& f : P.faces()) {
-    const double base = f.offset - f.normal.dot(P.centroid());
-    const double slope = f.normal.dot(a);
-    for (std::size_t k = 0; k < N; ++k) radii[k] = std::min(radii[k], base - t[k] * slope);
-  }
+// The least value of u.w over the great-circle arc from unit p to unit q (less
+// than half a turn, counter-clockwise about the unit `axis`): at an end, or at
+// the trough, the direction of -w projected onto the arc's plane, if it lies
+// on the arc.
+double minOnArc(const Vec3& p, const Vec3& q, const Vec3& axis, const Vec3& w) {
+  const bool trough_on_arc = w.dot(axis.cross(p)) <= 0.0 && w.dot(q.cross(axis)) <= 0.0;
+  if (!trough_on_arc) return std::min(p.dot(w), q.dot(w));
+  const double along = w.dot(axis);
+  return -std::sqrt(std::max(w.squaredNorm() - along * along, 0.0));
 }
 
 // The general test, in A's frame. For a unit direction u,
 //   exit(u) = max_B u - min_A u
 // is how far A must move along u to leave B; the depth is the least exit over
-// both orientations of every candidate axis (face normals, edge cross products),
-// each exit from supports found by hill climbing.
+// the facet normals of the Minkowski difference B - A (along any other
+// direction the exit is longer). These are B's face normals, A's reflected,
+// and the points where an edge arc of B crosses a reflected edge arc of A on
+// the Gauss map, whose supports are the two edges (Gregorius 2013).
 //
-// Most candidates are skipped without a support, exactly: with balls
-// (p_A, rho_A) inside A and (p_B, rho_B) inside B, d = p_B - p_A, rho = rho_A + rho_B,
-//   exit(u) >= (u.p_B + rho_B) - (u.p_A - rho_A) = u.d + rho,
-// so an orientation with u.d + rho >= best cannot win. What survives is a cone
-// of directions about -d (from B towards A); an edge direction e holds an axis
-// in it only if |d x e| > rho - best (every axis e x e' is orthogonal to e), and
-// a pair e_A x e_B only if |(e_A x e_B).d| = |e_B.(d x e_A)| > (rho - best) |e_A x e_B|.
-// Further, the current support hints give exit(u) >= u.v_B - u.v_A for free, so
-// hill climbing only runs for directions that may still win.
+// Faces: supports are hill-climbed over the faces in the order of
+// ConvexPolyhedron::faceOrder, each from a neighbour's, so that most climbs
+// take a step or two; B's faces first, all of them (their supports serve the
+// edges), then A's, each only if its neighbour's support leaves it a chance.
 //
-// To make the cone narrow, the balls are placed on the line of centroids (an
-// elongated hull's ball is moved towards its end that faces the other hull),
-// and the search starts from two good upper bounds: the exit along the line of
-// centroids (not itself a candidate axis: it only tightens the pruning, never
-// becomes the answer, except as a separating axis in early-exit mode) and the
-// face axis most aligned with it.
+// Edges: along the arc of an edge b of B, from its face normal m1 to m2, the
+// support y of A (its minimum along u) changes exactly where the arc crosses
+// an arc of A, i.e. at the facets that b spans. So an arc with the same
+// support y1 = y2 at both ends spans none (the region of y is convex), and the
+// others are walked through A's vertex graph from y1 to y2. Before walking, an
+// arc is skipped when no direction on it can beat the best exit found: there
+//   exit(u) = u.x_b - min_A u >= max(u.(x_b - y1), u.(x_b - y2))
+// (x_b on the edge), whose least value on the arc has a closed form.
 class GeneralSat {
  public:
   GeneralSat(const ConvexPolyhedron& A, const ConvexPolyhedron& B, const Mat3& R_AB, const Vec3& p_AB, SatMode mode)
       : A_(A), B_(B), R_AB_(R_AB), R_BA_(R_AB.transpose()), p_AB_(p_AB), early_(mode == SatMode::kEarlyExit) {}
 
   Penetration run(const Mat3& R_WA) {
-    auto done = [&] { return Penetration{best_, R_WA * normal_A_}; };
-    const Vec3 c_A = A_.centroid();
-    const Vec3 c_B = R_AB_ * B_.centroid() + p_AB_;
-    const double distance = (c_B - c_A).norm();
-    const Vec3 axis = distance > 0.0 ? Vec3((c_B - c_A) / distance) : Vec3::UnitZ();  // A's centroid towards B's
-    const Vec3 axis_B = R_BA_ * axis;
-
-    // Upper bound: the exit along -axis, max_A axis - min_B axis.
-    const int support_A = climb(A_, axis, 0);
-    const int support_B = climb(B_, -axis_B, 0);
-    const double max_A = axis.dot(A_.vertices()[support_A]);
-    const double min_B = axis_B.dot(B_.vertices()[support_B]) + axis.dot(p_AB_);
-    // Hints for the directions against d start there; sectors about the axis keep their own.
-    for (int sector = 0; sector < 8; ++sector) {
-      setHints(0, sector, support_A, support_B);
-      setHints(1, sector, 0, 0);
-    }
-    const Vec3 t = std::abs(axis_B.x()) < 0.6 ? Vec3::UnitX() : Vec3::UnitY();
-    t1_B_ = axis_B.cross(t).normalized();
-    t2_B_ = axis_B.cross(t1_B_);
-    // A length scale for the rounding slack of the bounds below.
-    const double scale = 1.0 + distance + std::abs(max_A) + std::abs(min_B);
-    if (max_A - min_B >= 0.0) {
-      // Loosened so that a candidate tying with it (up to rounding) is still evaluated.
-      bound_ = max_A - min_B + 1e-12 * scale;
-    } else if (early_) {
-      return {max_A - min_B, R_WA * Vec3(-axis)};  // the line of centroids separates them
-    }
-
-    // Balls along the line of centroids, at fractions of the way to the support planes.
-    constexpr std::array<double, 4> kFractions = {0.0, 0.25, 0.5, 0.75};
-    const double reach_A = std::max(max_A - axis.dot(c_A), 0.0);
-    const double reach_B = std::max(axis.dot(c_B) - min_B, 0.0);
-    std::array<double, 4> t_A, t_B, rho_A, rho_B;
-    for (int k = 0; k < 4; ++k) {
-      t_A[k] = kFractions[k] * reach_A;
-      t_B[k] = kFractions[k] * reach_B;
-    }
-    innerRadii(A_, axis, t_A, rho_A);
-    innerRadii(B_, Vec3(-axis_B), t_B, rho_B);
-    // Shrunk by a relative 1e-9 and an absolute 1e-12 scale so that rounding never skips an axis that could win.
-    auto useBalls = [&](int i, int j) {
-      d_ = (distance - t_A[i] - t_B[j]) * axis;
-      d_B_ = R_BA_ * d_;
-      rho_ = std::max(rho_A[i] + rho_B[j], 0.0) * (1.0 - 1e-9) - 1e-12 * scale;
-    };
-    useBalls(0, 0);  // the balls about the centroids
-
-    // The face axis most aligned with the line of centroids.
-    int seed_A = -1, seed_B = -1;
-    double seed_alignment = -1.0;
-    for (int k = 0; k < static_cast<int>(A_.faceAxes().size()); ++k) {
-      const double alignment = std::abs(A_.faceAxes()[k].dot(axis));
-      if (alignment > seed_alignment) { seed_alignment = alignment; seed_A = k; }
-    }
-    for (int k = 0; k < static_cast<int>(B_.faceAxes().size()); ++k) {
-      const double alignment = std::abs(B_.faceAxes()[k].dot(axis_B));
-      if (alignment > seed_alignment) { seed_alignment = alignment; seed_A = -1; seed_B = k; }
-    }
-    if (seed_A >= 0 && !offerAxis(R_BA_ * A_.faceAxes()[seed_A])) return done();
-    if (seed_B >= 0 && !offerAxis(B_.faceAxes()[seed_B])) return done();
-
-    // Now the pair of balls that makes the cone narrowest: the largest (rho - threshold) / |d|.
-    double best_ratio = -kInfinity;
-    int best_i = 0, best_j = 0;
-    for (int i = 0; i < 4; ++i) {
-      for (int j = 0; j < 4; ++j) {
-        if (rho_A[i] < 0.0 || rho_B[j] < 0.0) continue;  // centre outside the hull
-        const double gap = std::abs(distance - t_A[i] - t_B[j]);
-        const double slack = rho_A[i] + rho_B[j] - threshold();
-        const double ratio = gap > 0.0 ? slack / gap : (slack > 0.0 ? kInfinity : -kInfinity);
-        if (ratio > best_ratio) { best_ratio = ratio; best_i = i; best_j = j; }
-      }
-    }
-    useBalls(best_i, best_j);
-    const Vec3& d_B = d_B_;
-    const double d2 = d_.squaredNorm();
-
-    for (int k = 0; k < static_cast<int>(A_.faceAxes().size()); ++k) {
-      if (k == seed_A) continue;
-      const Vec3& n_A = A_.faceAxes()[k];
-      if (std::abs(n_A.dot(d_)) < rho_ - threshold()) continue;  // both orientations skipped
-      if (!offerAxis(R_BA_ * n_A)) return done();
-    }
-    for (int k = 0; k < static_cast<int>(B_.faceAxes().size()); ++k) {
-      if (k == seed_B) continue;
-      const Vec3& n_B = B_.faceAxes()[k];
-      if (std::abs(n_B.dot(d_B)) < rho_ - threshold()) continue;
-      if (!offerAxis(n_B)) return done();
-    }
-
-    // Edge pairs, over the directions of B that can hold an axis in the cone.
-    // (Per-thread scratch: the directions of B as columns, without allocating per query.)
-    thread_local std::vector<double> x, y, z, margin;
-    thread_local std::vector<int> kept;
-    x.clear();
-    y.clear();
-    z.clear();
-    double tau = rho_ - threshold();
-    for (const Vec3& e_B : B_.edgeDirections()) {
-      const double along = e_B.dot(d_B);
-      if (tau > 0.0 && d2 - along * along < tau * tau) continue;
-      x.push_back(e_B.x());
-      y.push_back(e_B.y());
-      z.push_back(e_B.z());
-    }
-    const int n = static_cast<int>(x.size());
-    margin.resize(n);
-    kept.resize(n);
-    for (const Vec3& e_A : A_.edgeDirections()) {
-      tau = rho_ - threshold();
-      const double along = e_A.dot(d_);
-      if (tau > 0.0 && d2 - along * along < tau * tau) continue;
-      const Vec3 e_A_B = R_BA_ * e_A;     // e_A in B's frame
-      const Vec3 w_B = d_B.cross(e_A_B);  // (e_A x e_B).d = e_B.(d x e_A)
-      // Screen the whole row first (a loop without branches): keep |l.d|^2 >= tau^2 |l|^2,
-      // with |l|^2 = 1 - c^2 under-estimated against rounding. tau only grows along the row.
-      const double tau2 = tau > 0.0 ? tau * tau : -1.0;
-      for (int k = 0; k < n; ++k) {
-        const double c = e_A_B.x() * x[k] + e_A_B.y() * y[k] + e_A_B.z() * z[k];
-        const double s = w_B.x() * x[k] + w_B.y() * y[k] + w_B.z() * z[k];
-        margin[k] = s * s - tau2 * (1.0 - c * c - 1e-15);
-      }
-      int survivors = 0;
-      for (int k = 0; k < n; ++k) {
-        kept[survivors] = k;
-        survivors += margin[k] >= 0.0 ? 1 : 0;
-      }
-      for (int m = 0; m < survivors; ++m) {
-        const int k = kept[m];
-        const Vec3 l_B = e_A_B.cross(Vec3(x[k], y[k], z[k]));
-        const double length = l_B.norm();
-        if (length < kParallelEdgeSine) continue;  // parallel edges: covered by the face normals
-        if (!offerAxis(l_B / length)) return done();
-      }
-    }
-    return done();
+    if (early_ && separatedAlongCentroids()) return {best_, R_WA * normal_A_};
+    // Each returns false at a separating axis in early-exit mode.
+    if (offerFacesOfB() && offerFacesOfA()) offerEdgesOfB();
+    return {best_, R_WA * normal_A_};
   }
 
  private:
-  // Exits above `bound_` cannot win (equal ones may: the bound is no candidate).
-  double threshold() const { return std::min(best_, bound_); }
-  bool canWin(double lower_bound) const { return lower_bound < best_ && lower_bound <= bound_; }
+  // B's arc of one edge in A's frame, with a point of the edge.
+  struct Arc {
+    Vec3 m1, m2, axis, x_b;
+  };
 
-  // Both orientations of the unit axis l_B (B's frame), the one against d first.
-  bool offerAxis(const Vec3& l_B) {
-    const double s = l_B.dot(d_B_);
-    const double sign = s <= 0.0 ? 1.0 : -1.0;  // u = sign l has u.d = -|s|
-    if (canWin(rho_ - std::abs(s)) && !offerDirection(sign * l_B, 0)) return false;
-    if (canWin(rho_ + std::abs(s)) && !offerDirection(-sign * l_B, 1)) return false;
+  // Apart hulls are usually apart along the line of centroids: one pair of supports.
+  bool separatedAlongCentroids() {
+    const Vec3 axis = (R_AB_ * B_.centroid() + p_AB_ - A_.centroid()).normalized();  // A's centroid towards B's
+    if (!axis.allFinite()) return false;
+    const Vec3 axis_B = R_BA_ * axis;
+    const double max_A = axis.dot(A_.vertices()[climb(A_, axis, 0)]);
+    const double min_B = axis_B.dot(B_.vertices()[climb(B_, -axis_B, 0)]) + axis.dot(p_AB_);
+    if (max_A - min_B >= 0.0) return false;
+    best_ = max_A - min_B;  // not a facet normal: only ever the answer as a separating axis
+    normal_A_ = -axis;
     return true;
   }
 
-  // exit(u) from the exact supports (u_B: u in B's frame). Support hints are
-  // kept per orientation (towards or away from d) and per 45-degree sector about
-  // the line of centroids: the last supports found nearby, so that climbing is
-  // short, and their Minkowski point g = v_B - v_A gives exit(u) >= u.g for free.
-  bool offerDirection(const Vec3& u_B, int side) {
-    const double x = u_B.dot(t1_B_), y = u_B.dot(t2_B_);
-    const int sector = (x < 0.0 ? 4 : 0) + (y < 0.0 ? 2 : 0) + (std::abs(x) < std::abs(y) ? 1 : 0);
-    if (!canWin(u_B.dot(g_B_[side][sector]))) return true;
-    const Vec3 u = R_AB_ * u_B;
-    const int support_A = climb(A_, -u, hint_A_[side][sector]);
-    const int support_B = climb(B_, u_B, hint_B_[side][sector]);
-    setHints(side, sector, support_A, support_B);
-    const double exit = u_B.dot(B_.vertices()[support_B]) + u.dot(p_AB_ - A_.vertices()[support_A]);
+  // B's face normals u = m, keeping A's supports there for the edge arcs.
+  bool offerFacesOfB() {
+    normal_B_.resize(B_.faces().size());
+    support_A_.resize(B_.faces().size());
+    exit_B_.resize(B_.faces().size());
+    for (const auto& [f, parent] : B_.faceOrder()) {
+      const Face& face = B_.faces()[f];
+      const Vec3 m = R_AB_ * face.normal;
+      const int y = climb(A_, -m, parent < 0 ? 0 : support_A_[parent]);
+      normal_B_[f] = m;
+      support_A_[f] = y;
+      exit_B_[f] = face.offset + m.dot(p_AB_ - A_.vertices()[y]);
+      if (!offer(m, exit_B_[f])) return false;
+    }
+    return true;
+  }
+
+  // A's face normals n, reflected: u = -n, exit = offset - min_B n. As
+  // min_B n <= n.z for any vertex z of B, the parent face's support z gives a
+  // lower bound of the exit first: a face that cannot win is not climbed (and
+  // passes z on to its children).
+  bool offerFacesOfA() {
+    support_B_.resize(A_.faces().size());
+    for (const auto& [g, parent] : A_.faceOrder()) {
+      const Face& face = A_.faces()[g];
+      const Vec3 n_B = R_BA_ * face.normal;
+      const double offset = face.offset - face.normal.dot(p_AB_);  // in B's frame: exit = offset - min_B n_B
+      int z = parent < 0 ? climb(B_, -n_B, 0) : support_B_[parent];
+      if (parent >= 0 && offset - n_B.dot(B_.vertices()[z]) < best_) z = climb(B_, -n_B, z);
+      support_B_[g] = z;
+      if (!offer(-face.normal, offset - n_B.dot(B_.vertices()[z]))) return false;
+    }
+    return true;
+  }
+
+  bool offerEdgesOfB() {
+    for (int b = 0; b < static_cast<int>(B_.edges().size()); ++b) {
+      const EdgeArc& edge_arc = B_.edgeArcs()[b];
+      const int y1 = support_A_[edge_arc.face1], y2 = support_A_[edge_arc.face2];
+      if (y1 == y2) continue;  // spans no facet
+      const Arc arc{normal_B_[edge_arc.face1], normal_B_[edge_arc.face2], R_AB_ * edge_arc.axis,
+                    R_AB_ * B_.vertices()[B_.edges()[b].first] + p_AB_};
+      if (mayWin(arc, exit_B_[edge_arc.face1], exit_B_[edge_arc.face2], y1, y2) && !walk(b, arc, y1, y2)) return false;
+    }
+    return true;
+  }
+
+  // Whether some direction on the arc may exit less than the best: the least
+  // of max(u.(x_b - y1), u.(x_b - y2)) on it (exit_1, exit_2 at its ends). The
+  // two are equal where u.(y2 - y1) = 0, at c; the first is the larger before c.
+  bool mayWin(const Arc& arc, double exit_1, double exit_2, int y1, int y2) const {
+    if (std::min(exit_1, exit_2) < best_) return true;
+    const Vec3& p1 = A_.vertices()[y1];
+    const Vec3& p2 = A_.vertices()[y2];
+    const Vec3 delta = p2 - p1;
+    const Vec3 t1 = arc.axis.cross(arc.m1);  // the tangent at m1, towards m2
+    const double along_m1 = arc.m1.dot(delta), along_t1 = t1.dot(delta);  // along_m1 >= 0: y1 is the minimum at m1
+    const Vec3 c = along_m1 * t1 - along_t1 * arc.m1;                   // |c| = r
+    const double r2 = along_m1 * along_m1 + along_t1 * along_t1;
+    const Vec3 w1 = arc.x_b - p1;
+    // Positive at both ends of a part (under half a turn), u.w is least at an
+    // end: then the arc can win only if c.w1 / r < best (tested without a root).
+    const double c_w1 = c.dot(w1);
+    if (r2 > 0.0 && c_w1 > 0.0 && best_ > 0.0) return c_w1 * c_w1 < best_ * best_ * r2;
+    const Vec3 c_unit = r2 > 0.0 ? Vec3(c / std::sqrt(r2)) : arc.m1;
+    return std::min(minOnArc(arc.m1, c_unit, arc.axis, w1), minOnArc(c_unit, arc.m2, arc.axis, arc.x_b - p2)) < best_;
+  }
+
+  // Walks b's arc through A's vertex graph from y1 to y2, offering the facet of
+  // each edge of A it crosses; should a degenerate crossing (an arc through a
+  // vertex of the other map) lose the way, screens every arc of A instead.
+  bool walk(int b, const Arc& arc, int y1, int y2) {
+    int y = y1, entry = -1;
+    for (int steps = 0; y != y2; ++steps) {
+      int next = -1;
+      if (steps < static_cast<int>(A_.edges().size()))
+        for (const int a : A_.vertexEdges()[y])
+          if (a != entry && crosses(a, arc)) { next = a; break; }
+      if (next < 0) return screen(b, arc);
+      if (!offerEdgeFacet(next, b, arc)) return false;
+      entry = next;
+      const auto [v1, v2] = A_.edges()[next];
+      y = v1 == y ? v2 : v1;
+    }
+    return true;
+  }
+
+  bool screen(int b, const Arc& arc) {
+    for (int a = 0; a < static_cast<int>(A_.edges().size()); ++a)
+      if (crosses(a, arc) && !offerEdgeFacet(a, b, arc)) return false;
+    return true;
+  }
+
+  // Gregorius' test: the arc (m1, m2) of B and the reflected arc (-n1, -n2) of
+  // edge a cross when each crosses the other's great circle, on the same side.
+  bool crosses(int a, const Arc& arc) const {
+    const EdgeArc& arc_A = A_.edgeArcs()[a];
+    const double n1 = A_.faces()[arc_A.face1].normal.dot(arc.axis), n2 = A_.faces()[arc_A.face2].normal.dot(arc.axis);
+    const double m1 = arc.m1.dot(arc_A.axis), m2 = arc.m2.dot(arc_A.axis);
+    return n1 * n2 < 0.0 && m1 * m2 < 0.0 && n1 * m2 < 0.0;
+  }
+
+  // The facet of B - A spanned by edge a of A and edge b of B, whose arcs cross.
+  bool offerEdgeFacet(int a, int b, const Arc& arc) {
+    Vec3 l = A_.edgeArcs()[a].axis.cross(arc.axis);
+    if (l.dot(arc.m1 + arc.m2) < 0.0) l = -l;  // onto b's arc
+    const double length = l.norm();
+    if (length < kParallelEdgeSine) return true;  // parallel edges: covered by the face normals
+    // The exit from a point of each edge: exact when u lies on both arcs, a lower bound anyway.
+    if (l.dot(arc.x_b - A_.vertices()[A_.edges()[a].first]) >= best_ * length) return true;
+    // It may win: the exact supports, in case rounding put u just off an arc's
+    // end (ill-conditioned for nearly parallel edges), so that depth and normal agree.
+    const Vec3 u = l / length, u_B = R_BA_ * u;
+    const int support_B = climb(B_, u_B, B_.edges()[b].first), support_A = climb(A_, -u, A_.edges()[a].first);
+    return offer(u, u_B.dot(B_.vertices()[support_B]) + u.dot(p_AB_ - A_.vertices()[support_A]));
+  }
+
+  // Keeps the least exit; false when u separates (exit < 0) in early-exit mode.
+  bool offer(const Vec3& u, double exit) {
     if (exit < best_) {
       best_ = exit;
       normal_A_ = u;
     }
-    return exit >= 0.0 || !early_;  // exit < 0: u separates
-  }
-
-  void setHints(int side, int sector, int support_A, int support_B) {
-    hint_A_[side][sector] = support_A;
-    hint_B_[side][sector] = support_B;
-    g_B_[side][sector] = B_.vertices()[support_B] + R_BA_ * (p_AB_ - A_.vertices()[support_A]);
+    return exit >= 0.0 || !early_;
   }
 
   const ConvexPolyhedron& A_;
@@ -318,16 +286,18 @@ class GeneralSat {
   Mat3 R_AB_, R_BA_;
   Vec3 p_AB_;
   bool early_;
-  Vec3 d_ = Vec3::Zero();
-  double rho_ = 0.0;
   double best_ = kInfinity;
-  double bound_ = kInfinity;
   Vec3 normal_A_ = Vec3::UnitZ();
-  Vec3 d_B_ = Vec3::Zero();                          // d in B's frame
-  Vec3 t1_B_ = Vec3::UnitX(), t2_B_ = Vec3::UnitY();  // B's frame, orthogonal to the line of centroids
-  int hint_A_[2][8] = {}, hint_B_[2][8] = {};        // [side][sector]
-  Vec3 g_B_[2][8];                                   // their Minkowski points, B's frame
+  // Per face, per thread (no allocation per query): B's normals in A's frame,
+  // A's supports along them and their exits; B's supports along A's normals.
+  static thread_local Vec3List normal_B_;
+  static thread_local std::vector<int> support_A_, support_B_;
+  static thread_local std::vector<double> exit_B_;
 };
+
+thread_local Vec3List GeneralSat::normal_B_;
+thread_local std::vector<int> GeneralSat::support_A_, GeneralSat::support_B_;
+thread_local std::vector<double> GeneralSat::exit_B_;
 
 }  // namespace
 

@@ -21,22 +21,6 @@ std::string label(char prefix, int number) {
 
 }  // namespace
 
-std::string toString(PileKind kind) {
-  switch (kind) {
-    case PileKind::kBox: return "box";
-    case PileKind::kCylinder: return "cylinder";
-    case PileKind::kBarrel: return "barrel";
-    case PileKind::kMix: return "mix";
-  }
-  return "?";
-}
-
-std::optional<PileKind> pileKindFromString(const std::string& name) {
-  for (PileKind k : {PileKind::kBox, PileKind::kCylinder, PileKind::kBarrel, PileKind::kMix})
-    if (toString(k) == name) return k;
-  return std::nullopt;
-}
-
 Scene stackedBoxPile(const StackedPileOptions& o) {
   Scene scene;
   scene.objects = iso20Container(Vec3::Zero(), 0.5);

@@ -15,22 +15,6 @@
 
 namespace unpile {
 
-std::string toString(PileKind kind) {
-  switch (kind) {
-    case PileKind::kBox: return "box";
-    case PileKind::kCylinder: return "cylinder";
-    case PileKind::kBarrel: return "barrel";
-    case PileKind::kMix: return "mix";
-  }
-  return "box";
-}
-
-PileKind pileKindFromString(const std::string& name) {
-  for (PileKind k : {PileKind::kBox, PileKind::kCylinder, PileKind::kBarrel, PileKind::kMix})
-    if (toString(k) == name) return k;
-  throw std::invalid_argument("unknown pile kind '" + name + "' (box, cylinder, barrel, mix)");
-}
-
 std::string toString(PileBase base) {
   switch (base) {
     case PileBase::kIso20: return "iso20";

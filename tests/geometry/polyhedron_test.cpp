@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <numbers>
+#include <vector>
 
 namespace unpile {
 namespace {
@@ -66,6 +68,50 @@ TEST(Polyhedron, HillClimbingSupportMatchesScan) {
     double best = -1e9;
     for (const Vec3& v : barrel.vertices()) best = std::max(best, d.dot(v));
     EXPECT_NEAR(d.dot(barrel.vertices()[barrel.support(d, k % 108)]), best, 1e-12);
+  }
+}
+
+// Each edge's arc joins the normals of the two faces that contain it, and its
+// axis runs along the edge; each vertex lists exactly its edges.
+TEST(Polyhedron, EdgeArcsJoinTheFacesOfEachEdge) {
+  const ConvexPolyhedron barrel = ConvexPolyhedron::barrel(0.25, 0.3, 0.8, 36);
+  ASSERT_EQ(barrel.edgeArcs().size(), barrel.edges().size());
+  std::vector<int> incident(barrel.vertices().size(), 0);
+  for (size_t e = 0; e < barrel.edges().size(); ++e) {
+    const auto [a, b] = barrel.edges()[e];
+    const EdgeArc& arc = barrel.edgeArcs()[e];
+    ASSERT_NE(arc.face1, arc.face2);
+    for (const int face : {arc.face1, arc.face2}) {
+      const std::vector<int>& vs = barrel.faces()[face].vertices;
+      EXPECT_NE(std::find(vs.begin(), vs.end(), a), vs.end());
+      EXPECT_NE(std::find(vs.begin(), vs.end(), b), vs.end());
+    }
+    EXPECT_NEAR(arc.axis.norm(), 1.0, 1e-12);
+    EXPECT_LT(arc.axis.cross(barrel.vertices()[b] - barrel.vertices()[a]).norm(), 1e-12);
+    for (const int v : {a, b}) {
+      const std::vector<int>& edges = barrel.vertexEdges()[v];
+      EXPECT_NE(std::find(edges.begin(), edges.end(), static_cast<int>(e)), edges.end());
+      ++incident[v];
+    }
+  }
+  for (size_t v = 0; v < incident.size(); ++v) EXPECT_EQ(barrel.vertexEdges()[v].size(), size_t(incident[v]));
+}
+
+// The face order visits every face once, each after an adjacent parent.
+TEST(Polyhedron, FaceOrderIsASpanningTreeOfAdjacentFaces) {
+  const ConvexPolyhedron cyl = ConvexPolyhedron::cylinder(0.3, 0.9, 36);
+  ASSERT_EQ(cyl.faceOrder().size(), cyl.faces().size());
+  std::vector<char> visited(cyl.faces().size(), 0);
+  EXPECT_EQ(cyl.faceOrder()[0].second, -1);
+  for (const auto& [face, parent] : cyl.faceOrder()) {
+    EXPECT_FALSE(visited[face]);
+    visited[face] = 1;
+    if (parent < 0) continue;
+    EXPECT_TRUE(visited[parent]);
+    const bool adjacent = std::any_of(cyl.edgeArcs().begin(), cyl.edgeArcs().end(), [&](const EdgeArc& arc) {
+      return (arc.face1 == face && arc.face2 == parent) || (arc.face1 == parent && arc.face2 == face);
+    });
+    EXPECT_TRUE(adjacent) << face << " " << parent;
   }
 }
 

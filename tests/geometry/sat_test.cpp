@@ -363,8 +363,10 @@ TEST(Sat, BoxFastPathAgreesWithGeneralPath) {
 
 // The general path against a brute-force SAT over the same candidate axes
 // (every face axis and every edge-direction cross product, every projection
-// over all vertices): equal for overlapping and, in kAllAxes mode, for apart
-// hulls too (the largest gap over the candidate axes). In early-exit mode an
+// over all vertices): equal for overlapping hulls. For apart hulls kAllAxes
+// tests only the facet normals of the Minkowski difference (the edge pairs
+// whose Gauss-map arcs cross), a subset of the brute-force axes: its gap is
+// at most their largest and exact along its normal. In early-exit mode an
 // apart pair only needs some separating axis, with its gap exact.
 TEST(Sat, GeneralPathMatchesBruteForceSat) {
   Random random(5);
@@ -390,7 +392,12 @@ TEST(Sat, GeneralPathMatchesBruteForceSat) {
       }
     }
     const Penetration all = penetration(a, X_WA, b, X_WB, SatMode::kAllAxes);
-    ASSERT_NEAR(all.depth, brute, 1e-12) << trial;
+    if (brute > 0.0) {
+      ASSERT_NEAR(all.depth, brute, 1e-12) << trial;
+    } else {
+      ASSERT_LE(all.depth, 0.0) << trial;
+      ASSERT_GE(all.depth, brute - 1e-12) << trial;
+    }
     EXPECT_NEAR(overlapAlong(a, X_WA, b, X_WB, all.normal), all.depth, 1e-12) << trial;
     const Penetration early = penetration(a, X_WA, b, X_WB, SatMode::kEarlyExit);
     ASSERT_EQ(early.overlapping(), brute > 0.0) << trial;

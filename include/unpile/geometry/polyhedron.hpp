@@ -1,8 +1,9 @@
 #pragma once
 // A convex polyhedron in its own (object) frame: vertices, faces with outward
-// normals, edges, the distinct edge directions and face axes that the separating
-// axis test needs (thesis §4.1.1), and mass properties. Built once per shape and
-// posed cheaply with an Isometry3; nothing here is ever re-computed per pose.
+// normals, edges with their Gauss-map arcs (what the separating axis test,
+// thesis §4.1.1, needs), the distinct edge directions and face axes, and mass
+// properties. Built once per shape and posed cheaply with an Isometry3; nothing
+// here is ever re-computed per pose.
 #include <unpile/core/types.hpp>
 
 #include <array>
@@ -17,6 +18,16 @@ struct Face {
   Vec3 normal;               // outward unit normal
   double offset = 0.0;       // normal . x = offset on the face plane
   std::vector<int> vertices; // counter-clockwise seen from outside
+};
+
+// An edge's image on the Gauss map: the great-circle arc between the outward
+// normals of its two faces, i.e. the directions in which the edge is a support
+// feature. Two edges span a facet of a Minkowski difference exactly when their
+// arcs cross (Gregorius, "The Separating Axis Test between Convex Polyhedra",
+// GDC 2013).
+struct EdgeArc {
+  int face1 = -1, face2 = -1;  // the two adjacent faces: the arc runs from face1's normal to face2's
+  Vec3 axis;                   // unit normal1 x normal2: along the edge
 };
 
 struct Aabb {
@@ -45,6 +56,14 @@ class ConvexPolyhedron {
   const std::vector<Face>& faces() const { return faces_; }
   const std::vector<std::pair<int, int>>& edges() const { return edges_; }
   const std::vector<std::vector<int>>& neighbours() const { return neighbours_; }
+  // The Gauss-map arc of each edge, in the order of edges().
+  const std::vector<EdgeArc>& edgeArcs() const { return edge_arcs_; }
+  // Per vertex, the indices into edges() of its edges.
+  const std::vector<std::vector<int>>& vertexEdges() const { return vertex_edges_; }
+  // The faces in an order where each but the first comes with an adjacent face
+  // earlier in the order (-1 for the first) whose normal is close, so that
+  // supports along all face normals can be hill-climbed each from its parent's.
+  const std::vector<std::pair<int, int>>& faceOrder() const { return face_order_; }
   // Unit directions, one per class of parallel/antiparallel edges (a box has 3).
   const Vec3List& edgeDirections() const { return edge_directions_; }
   // Unit face normals, one per class of parallel/antiparallel faces (a box has 3).
@@ -64,12 +83,15 @@ class ConvexPolyhedron {
   Aabb aabb(const Isometry3& X_WP) const;
 
  private:
-  void finish();  // derives edges, adjacency, axes and mass properties from faces
+  void finish();  // derives edges, adjacency, arcs, face order, axes and mass properties from faces
 
   Vec3List vertices_;
   std::vector<Face> faces_;
   std::vector<std::pair<int, int>> edges_;
   std::vector<std::vector<int>> neighbours_;
+  std::vector<EdgeArc> edge_arcs_;
+  std::vector<std::vector<int>> vertex_edges_;
+  std::vector<std::pair<int, int>> face_order_;
   Vec3List edge_directions_;
   Vec3List face_axes_;
   Vec3 centroid_ = Vec3::Zero();

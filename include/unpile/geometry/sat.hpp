@@ -2,12 +2,14 @@
 // Exact depth of penetration (DOP) and minimum translation vector (MTV) of two
 // convex polyhedra by the separating axis theorem (thesis §4.1.1, Algorithm 4.1).
 //
-// The candidate axes are the face normals of both hulls and the cross products
-// of their distinct edge directions. These contain every facet normal of the
-// Minkowski difference A - B, and the overlap of the projections along any unit
-// axis is the support of A - B in that direction, so the smallest overlap over
-// the candidates is the exact distance from the origin to the boundary of A - B:
-// the translational depth of penetration (Zhang et al., cited as [61]).
+// The candidate axes are the facet normals of the Minkowski difference A - B:
+// the face normals of both hulls and the cross products of those pairs of
+// edges whose arcs on the Gauss map cross (Gregorius, "The Separating Axis Test
+// between Convex Polyhedra", GDC 2013). The overlap of the projections along
+// any unit axis is the support of A - B in that direction, so the smallest
+// overlap over the facet normals is the exact distance from the origin to the
+// boundary of A - B: the translational depth of penetration (Zhang et al.,
+// cited as [61]).
 #include <unpile/geometry/shape.hpp>
 
 namespace unpile {
@@ -23,7 +25,7 @@ struct Penetration {
 
 enum class SatMode {
   kEarlyExit,  // stop at the first separating axis (collision queries)
-  kAllAxes,    // test every axis: for apart hulls, the axis of largest gap
+  kAllAxes,    // test every facet normal: for apart hulls, the one of largest gap
 };
 
 Penetration penetration(const ConvexPolyhedron& A, const Isometry3& X_WA, const ConvexPolyhedron& B,

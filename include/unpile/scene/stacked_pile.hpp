@@ -11,23 +11,16 @@
 // (axis across the container, diameter in [min_height, max_height], length in
 // [min_side, max_side]) rests on a facet, only moves along its axis, and only
 // lying cylinders go on top of it, so that every column is at rest.
+#include <unpile/scene/pile_kind.hpp>
 #include <unpile/scene/scene.hpp>
 
 #include <cstdint>
-#include <optional>
 #include <string>
 
 namespace unpile {
 
-enum class PileKind {
-  kBox,       // boxes only ("B1".."Bn"): the original piles, unchanged
-  kCylinder,  // upright and lying cylinders ("C<k>")
-  kBarrel,    // upright barrels ("R<k>")
-  kMix,       // any of the above, chosen per object
-};
-std::string toString(PileKind kind);                          // "box", "cylinder", "barrel", "mix"
-std::optional<PileKind> pileKindFromString(const std::string& name);
-
+// Stacked piles by kind: boxes "B1".."Bn" (the original piles, unchanged),
+// upright and lying cylinders "C<k>", upright barrels "R<k>", or a mix.
 struct StackedPileOptions {
   int boxes = 20;                               // number of objects, whatever their kind
   std::uint64_t seed = 1;

@@ -26,6 +26,7 @@
 // as single values and a "generation" object with every parameter, the seed and
 // the settling statistics (including the deepest inter-penetration Bullet left,
 // measured with unpile's exact SAT). Same options and seed, same bytes.
+#include <unpile/scene/pile_kind.hpp>
 #include <unpile/simulation/physics_world.hpp>
 
 #include <nlohmann/json.hpp>
@@ -36,10 +37,6 @@
 #include <vector>
 
 namespace unpile {
-
-enum class PileKind { kBox, kCylinder, kBarrel, kMix };
-std::string toString(PileKind kind);
-PileKind pileKindFromString(const std::string& name);  // throws std::invalid_argument
 
 enum class PileBase { kIso20, kFloor, kPallet };
 std::string toString(PileBase base);
