@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "../common/test_scenes.hpp"
+
 #include <map>
 #include <string>
 #include <vector>
@@ -11,15 +13,7 @@
 namespace unpile {
 namespace {
 
-SceneObject box(const std::string& id, const Vec3& size, const Vec3& centre, bool is_static = false) {
-  SceneObject o;
-  o.id = id;
-  o.shape = Shape(ConvexPolyhedron::box(size));
-  o.X_WO.translation() = centre;
-  o.is_static = is_static;
-  o.mass_min = o.mass_max = 10.0;
-  return o;
-}
+using test::box;
 
 // floor, then movable A, B, C (indices 1, 2, 3)
 Scene threeBoxes() {

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include "../common/test_scenes.hpp"
+
 #include <string>
 #include <vector>
 
@@ -12,11 +14,7 @@ namespace unpile {
 namespace {
 
 SceneObject box(const std::string& id, const Vec3& size, const Vec3& centre, bool is_static = false) {
-  SceneObject o;
-  o.id = id;
-  o.shape = Shape(ConvexPolyhedron::box(size));
-  o.X_WO.translation() = centre;
-  o.is_static = is_static;
+  SceneObject o = test::box(id, size, centre, is_static);
   o.mass_min = 5.0;
   o.mass_max = 15.0;  // the oracle uses the mean, 10 kg
   o.friction = 0.6;

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include "../common/test_scenes.hpp"
+
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -13,15 +15,7 @@
 namespace unpile {
 namespace {
 
-SceneObject box(const std::string& id, const Vec3& size, const Vec3& centre, bool is_static = false) {
-  SceneObject o;
-  o.id = id;
-  o.shape = Shape(ConvexPolyhedron::box(size));
-  o.X_WO.translation() = centre;
-  o.is_static = is_static;
-  o.mass_min = o.mass_max = 10.0;
-  return o;
-}
+using test::box;
 
 std::vector<BodyMaterial> materials(const Scene& scene) {
   std::vector<BodyMaterial> m;

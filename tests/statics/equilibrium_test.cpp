@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include "../common/test_scenes.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -22,32 +24,10 @@ namespace {
 using nlohmann::json;
 constexpr double kPi = std::numbers::pi;
 
-std::string dataPath(const std::string& name) { return std::string(UNPILE_TEST_DATA) + "/analysis/" + name; }
-
-json readJson(const std::string& name) {
-  std::ifstream in(dataPath(name));
-  return json::parse(in);
-}
-
-json& entry(json& scene, const std::string& id) {
-  for (json& o : scene["objects"])
-    if (o["id"] == id) return o;
-  throw std::runtime_error("no object " + id);
-}
-
-json quatJson(const Quat& q) { return json::array({q.x(), q.y(), q.z(), q.w()}); }
-
-json boxJson(const std::string& id, const Vec3& size, const Vec3& p, const Quat& q = Quat::Identity()) {
-  return {{"id", id},
-          {"shape", {{"type", "box"}, {"size", {size.x(), size.y(), size.z()}}}},
-          {"pose", {{"position", {p.x(), p.y(), p.z()}}, {"orientation", quatJson(q)}}}};
-}
-
-json floorJson() {
-  json f = boxJson("floor", {4, 4, 0.1}, {0, 0, -0.05});
-  f["static"] = true;
-  return f;
-}
+using test::boxJson;
+using test::entry;
+using test::floorJson;
+using test::quatJson;
 
 int idx(const SceneDocument& doc, const std::string& id) {
   const auto i = doc.scene.find(id);
@@ -78,7 +58,7 @@ bool canStand(const SceneDocument& doc, const std::vector<std::string>& ids, con
 
 // Stack of three: each box acts on the one below, A on the floor.
 TEST(Act, StackActsDownwards) {
-  const SceneDocument doc = readScene(dataPath("stack3.json"));
+  const SceneDocument doc = readScene(test::analysisDataPath("stack3.json"));
   const std::vector<Contact> contacts = findContacts(doc.scene);
   const std::set<std::pair<std::string, std::string>> want = {{"A", "floor"}, {"B", "A"}, {"C", "B"}};
   EXPECT_EQ(actIds(doc, actRelations(contacts)), want);
@@ -87,7 +67,7 @@ TEST(Act, StackActsDownwards) {
 // The leaning slab B touches the tall box A across A's vertical face: no ACT
 // between them (Proposition 5.1 needs a non-vertical plane); both act on the floor.
 TEST(Act, VerticalPlaneGivesNoAct) {
-  const SceneDocument doc = readScene(dataPath("lean_on_taller.json"));
+  const SceneDocument doc = readScene(test::analysisDataPath("lean_on_taller.json"));
   const std::vector<Contact> contacts = findContacts(doc.scene);
   int side = 0;
   for (const Contact& c : contacts)
@@ -106,7 +86,7 @@ TEST(Act, VerticalPlaneGivesNoAct) {
 
 // In the bridge the plank acts on all three pillars (it lies on their tops).
 TEST(Act, PlankActsOnEveryPillar) {
-  const SceneDocument doc = readScene(dataPath("bridge_three_pillars.json"));
+  const SceneDocument doc = readScene(test::analysisDataPath("bridge_three_pillars.json"));
   const auto acts = actIds(doc, actRelations(findContacts(doc.scene)));
   for (const char* pillar : {"left", "middle", "right"}) {
     EXPECT_TRUE(acts.count({"plank", pillar})) << pillar;
@@ -223,14 +203,14 @@ TEST(Equilibrium, SideFrictionIsOffByDefault) {
 // N = m g 0.079 / 0.773 = 0.103 m g, which floor friction (0.462) carries.
 // Without A the slab rests on one edge with its COM 0.079 off it: it falls.
 TEST(Equilibrium, LeaningSlabNeedsTheWall) {
-  const SceneDocument doc = readScene(dataPath("lean_on_taller.json"));
+  const SceneDocument doc = readScene(test::analysisDataPath("lean_on_taller.json"));
   EXPECT_TRUE(canStand(doc, {"B"}));
   EXPECT_TRUE(canStand(doc, {"A", "B"}));
   EXPECT_FALSE(canStand(doc, {"B"}, {}, {"A"}));
   EXPECT_TRUE(canStand(doc, {"A"}, {}, {"B"}));
   // Friction 0.1 at the foot is below the 0.103 needed (0.1 < 0.103, even with
   // the full mu in the pyramid's best direction).
-  json s = readJson("lean_on_taller.json");
+  json s = test::readAnalysisJson("lean_on_taller.json");
   s["defaults"]["friction"] = 0.1;
   EXPECT_FALSE(canStand(parseScene(s, "t"), {"B"}));
 }
@@ -243,7 +223,7 @@ TEST(Equilibrium, LeaningSlabNeedsTheWall) {
 // C's is over B. Jointly B + C weigh 20 kg at x = (0.15 + 0.34) / 2 = 0.245,
 // beyond A's edge 0.2: they must tip. Algorithm 5.2's one-body test cannot see this.
 TEST(Equilibrium, EachBodyAloneStandsButTheStaircaseDoesNot) {
-  const SceneDocument doc = readScene(dataPath("staircase.json"));
+  const SceneDocument doc = readScene(test::analysisDataPath("staircase.json"));
   for (const char* x : {"A", "B", "C"}) EXPECT_TRUE(canStand(doc, {x})) << x;
   EXPECT_FALSE(canStand(doc, {"A", "B", "C"}));
   EXPECT_FALSE(canStand(doc, {"B", "C"})) << "A held: B + C still tip over its edge";
@@ -256,7 +236,7 @@ TEST(Equilibrium, EachBodyAloneStandsButTheStaircaseDoesNot) {
 // m_B >= 2.8 m_C. B in [30, 50], C in [1, 10]: possible (30 >= 2.8). B, C in
 // [10, 12]: impossible (12 < 28).
 TEST(Equilibrium, MassBoundsDecideTheStaircase) {
-  json s = readJson("staircase.json");
+  json s = test::readAnalysisJson("staircase.json");
   entry(s, "B")["mass"] = {30, 50};
   entry(s, "C")["mass"] = {1, 10};
   EXPECT_TRUE(canStand(parseScene(s, "t"), {"A", "B", "C"}));
@@ -271,7 +251,7 @@ TEST(Equilibrium, MassBoundsDecideTheStaircase) {
 // a fixed 2.9 kg cannot (with the plank at its 1 kg minimum: 0.29 < 0.3).
 // Neither body alone (the other held) shows it: the held one may press as needed.
 TEST(Equilibrium, MassBoundsDecideTheLever) {
-  json s = readJson("lever.json");
+  json s = test::readAnalysisJson("lever.json");
   EXPECT_TRUE(canStand(parseScene(s, "t"), {"plank", "weight"}));
   for (const auto& [mass, stands] : std::vector<std::pair<json, bool>>{
            {json::array({1, 2}), false}, {json(3.1), true}, {json(2.9), false}, {json::array({4, 10}), true}}) {
@@ -293,7 +273,7 @@ TEST(Equilibrium, MassBoundsDecideTheLever) {
 // it would need a lifting residual of some 28 N. Any cheapest solution therefore
 // puts residual on B, and A, on the floor, needs none.
 TEST(Equilibrium, LeastResidualFailuresOfTheStaircaseIncludeB) {
-  const SceneDocument doc = readScene(dataPath("staircase.json"));
+  const SceneDocument doc = readScene(test::analysisDataPath("staircase.json"));
   const std::vector<Contact> contacts = findContacts(doc.scene);
   const EquilibriumSolver solver(doc.scene, contacts);
   const std::vector<int> all = {idx(doc, "A"), idx(doc, "B"), idx(doc, "C")};
@@ -301,7 +281,7 @@ TEST(Equilibrium, LeastResidualFailuresOfTheStaircaseIncludeB) {
   EXPECT_TRUE(std::find(failing.begin(), failing.end(), idx(doc, "B")) != failing.end());
   EXPECT_TRUE(std::find(failing.begin(), failing.end(), idx(doc, "A")) == failing.end()) << "A stands on the floor";
   // A standing scene needs no residual.
-  const SceneDocument stack = readScene(dataPath("stack3.json"));
+  const SceneDocument stack = readScene(test::analysisDataPath("stack3.json"));
   const std::vector<Contact> stack_contacts = findContacts(stack.scene);
   const EquilibriumSolver stack_solver(stack.scene, stack_contacts);
   EXPECT_TRUE(stack_solver.leastResidualFailures({1, 2, 3}, std::vector<char>(4, 0)).empty());
@@ -309,7 +289,7 @@ TEST(Equilibrium, LeastResidualFailuresOfTheStaircaseIncludeB) {
 
 // Contacts of each object are indexed both ways.
 TEST(Equilibrium, ContactsOfListsBothEnds) {
-  const SceneDocument doc = readScene(dataPath("stack3.json"));
+  const SceneDocument doc = readScene(test::analysisDataPath("stack3.json"));
   const std::vector<Contact> contacts = findContacts(doc.scene);
   const EquilibriumSolver solver(doc.scene, contacts);
   EXPECT_EQ(solver.contacts().size(), 3u);

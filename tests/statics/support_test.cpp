@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include "../common/test_scenes.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -24,32 +26,10 @@ using nlohmann::json;
 using Ids = std::vector<std::string>;
 constexpr double kPi = std::numbers::pi;
 
-std::string dataPath(const std::string& name) { return std::string(UNPILE_TEST_DATA) + "/analysis/" + name; }
-
-json readJson(const std::string& name) {
-  std::ifstream in(dataPath(name));
-  return json::parse(in);
-}
-
-json& entry(json& scene, const std::string& id) {
-  for (json& o : scene["objects"])
-    if (o["id"] == id) return o;
-  throw std::runtime_error("no object " + id);
-}
-
-json quatJson(const Quat& q) { return json::array({q.x(), q.y(), q.z(), q.w()}); }
-
-json boxJson(const std::string& id, const Vec3& size, const Vec3& p, const Quat& q = Quat::Identity()) {
-  return {{"id", id},
-          {"shape", {{"type", "box"}, {"size", {size.x(), size.y(), size.z()}}}},
-          {"pose", {{"position", {p.x(), p.y(), p.z()}}, {"orientation", quatJson(q)}}}};
-}
-
-json floorJson() {
-  json f = boxJson("floor", {4, 4, 0.1}, {0, 0, -0.05});
-  f["static"] = true;
-  return f;
-}
+using test::boxJson;
+using test::entry;
+using test::floorJson;
+using test::quatJson;
 
 const char* name(SupportAnalysis mode) { return mode == SupportAnalysis::kLocal ? "local" : "cascade"; }
 
@@ -95,7 +75,7 @@ Analysis analyze(SceneDocument doc, SupportAnalysis mode, int threads = 0) {
   a.report = analyzeSupport(a.doc.scene, a.contacts, options);
   return a;
 }
-Analysis analyze(const std::string& file, SupportAnalysis mode) { return analyze(readScene(dataPath(file)), mode); }
+Analysis analyze(const std::string& file, SupportAnalysis mode) { return analyze(readScene(test::analysisDataPath(file)), mode); }
 Analysis analyzeJson(const json& scene, SupportAnalysis mode) { return analyze(parseScene(scene, "support_test"), mode); }
 
 const SupportAnalysis kBoth[] = {SupportAnalysis::kLocal, SupportAnalysis::kCascade};
@@ -437,7 +417,7 @@ TEST(Support, StaircaseWithJointComBeyondItsSupportIsNotAtRest) {
 
 // The same staircase with B heavy enough (m_B >= 2.8 m_C possible) is at rest.
 TEST(Support, StaircaseWithHeavyMiddleIsAtRest) {
-  json s = readJson("staircase.json");
+  json s = test::readAnalysisJson("staircase.json");
   entry(s, "B")["mass"] = {30, 50};
   entry(s, "C")["mass"] = {1, 10};
   for (SupportAnalysis mode : kBoth) {
@@ -452,7 +432,7 @@ TEST(Support, StaircaseWithHeavyMiddleIsAtRest) {
 // The lever with a counterweight too light for any masses in bounds (weight
 // [1, 2] against 3 m_plank >= 3): not at rest; plank and weight both go.
 TEST(Support, LeverWithLightCounterweightIsNotAtRest) {
-  json s = readJson("lever.json");
+  json s = test::readAnalysisJson("lever.json");
   entry(s, "weight")["mass"] = {1, 2};
   for (SupportAnalysis mode : kBoth) {
     SCOPED_TRACE(name(mode));
@@ -488,7 +468,7 @@ TEST(Support, CascadeFindsJointFailuresThatLocalAnalysisMisses) {
 // the staircase can stand on A alone (m_B >= 2.8 m_C is possible), so the prop D
 // supports nothing; A still supports B and C (B's COM 0.15 is off D's top).
 TEST(Support, MassBoundsDecideWhetherThePropSupports) {
-  json s = readJson("staircase_prop.json");
+  json s = test::readAnalysisJson("staircase_prop.json");
   entry(s, "B")["mass"] = {30, 50};
   entry(s, "C")["mass"] = {1, 10};
   const Analysis a = analyzeJson(s, SupportAnalysis::kCascade);
@@ -532,7 +512,7 @@ TEST(Support, YUpSceneGivesTheSameAnswersAsZUp) {
                            "bridge_com_over_pillar.json", "groove.json", "staircase.json", "staircase_prop.json"}) {
     for (SupportAnalysis mode : kBoth) {
       SCOPED_TRACE(std::string(file) + " " + name(mode));
-      const json zup = readJson(file);
+      const json zup = test::readAnalysisJson(file);
       const json yup = toYUp(zup);
       ASSERT_NEAR(yup["up"][1].get<double>(), 1.0, 1e-12);
       const Analysis z = analyzeJson(zup, mode), y = analyzeJson(yup, mode);
@@ -575,8 +555,8 @@ TEST(Support, ThreadCountDoesNotChangeTheReport) {
   for (const char* file : {"staircase_prop.json", "groove.json", "tent.json", "double_lever.json"}) {
     for (SupportAnalysis mode : kBoth) {
       SCOPED_TRACE(std::string(file) + " " + name(mode));
-      const Analysis one = analyze(readScene(dataPath(file)), mode, 1);
-      const Analysis many = analyze(readScene(dataPath(file)), mode, 4);
+      const Analysis one = analyze(readScene(test::analysisDataPath(file)), mode, 1);
+      const Analysis many = analyze(readScene(test::analysisDataPath(file)), mode, 4);
       EXPECT_EQ(one.relations(), many.relations());
       EXPECT_EQ(one.report.supports, many.report.supports);
       EXPECT_EQ(one.report.equilibrium, many.report.equilibrium);
@@ -592,7 +572,7 @@ TEST(Support, ThreadCountDoesNotChangeTheReport) {
 // held in place nothing moves either: to tip, the plank would have to lift the
 // part under w2 (left of the table edge), which the held w2 blocks.
 TEST(Support, FallingAfterRemovalHonoursHeldObjects) {
-  const SceneDocument doc = readScene(dataPath("double_lever.json"));
+  const SceneDocument doc = readScene(test::analysisDataPath("double_lever.json"));
   const std::vector<Contact> contacts = findContacts(doc.scene);
   const EquilibriumSolver solver(doc.scene, contacts);
   const int plank = *doc.scene.find("plank"), w1 = *doc.scene.find("w1"), w2 = *doc.scene.find("w2");
