@@ -3,21 +3,28 @@
 //   BM_OracleVsAnalyze/<kind>/<N>    on one settled pile: the oracle's time per removal (its runs,
 //                                    control included, divided by the removals) next to the time
 //                                    analyze takes per removal (local and cascade), and the ratio.
-// Everything runs on one thread, so the ratio compares work, not cores; the
-// oracle's default spreads its runs over all cores.
+// Everything runs on one thread and is timed by that thread's CPU clock, so the
+// ratio compares work, not cores, and holds on a loaded machine; the oracle's
+// default spreads its runs over all cores.
 #include <unpile/decision/decision.hpp>
 #include <unpile/simulation/generate.hpp>
 #include <unpile/simulation/oracle.hpp>
 
 #include <benchmark/benchmark.h>
 
-#include <chrono>
+#include <ctime>
 #include <map>
 
 namespace unpile {
 namespace {
 
 constexpr std::uint64_t kSeed = 1;
+
+double threadCpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
 
 PileKind kindOf(const benchmark::State& state) { return static_cast<PileKind>(state.range(0)); }
 
@@ -65,19 +72,18 @@ void BM_OracleVsAnalyze(benchmark::State& state) {
   local.support.analysis = SupportAnalysis::kLocal;
   cascade.support.analysis = SupportAnalysis::kCascade;
   local.support.threads = cascade.support.threads = 1;
-  using Clock = std::chrono::steady_clock;
   double t_oracle = 0, t_local = 0, t_cascade = 0, simulated = 0;
   for (auto _ : state) {
-    const auto t0 = Clock::now();
+    const double t0 = threadCpuSeconds();
     const OracleResult truth = runOracle(scene, oracle);
-    const auto t1 = Clock::now();
+    const double t1 = threadCpuSeconds();
     benchmark::DoNotOptimize(analyzeScene(scene, local));
-    const auto t2 = Clock::now();
+    const double t2 = threadCpuSeconds();
     benchmark::DoNotOptimize(analyzeScene(scene, cascade));
-    const auto t3 = Clock::now();
-    t_oracle += std::chrono::duration<double>(t1 - t0).count();
-    t_local += std::chrono::duration<double>(t2 - t1).count();
-    t_cascade += std::chrono::duration<double>(t3 - t2).count();
+    const double t3 = threadCpuSeconds();
+    t_oracle += t1 - t0;
+    t_local += t2 - t1;
+    t_cascade += t3 - t2;
     for (const RemovalOutcome& r : truth.removals) simulated += r.simulated_time;
   }
   const double k = static_cast<double>(state.iterations()) * removals;

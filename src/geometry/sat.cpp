@@ -10,6 +10,9 @@ namespace unpile {
 namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
+// Support values closer than this (m) count as tied (parallel faces); an arc
+// skipped on a tie can miss a facet only by about this much.
+constexpr double kTieTolerance = 1e-13;
 
 // 15 axes with analytic projection radii (Gottschalk's OBB test, made exact:
 // cross axes are normalised so the overlap is a true distance). In A's frame
@@ -202,6 +205,30 @@ class GeneralSat {
     return true;
   }
 
+  // Among the vertices of A tied (to kTieTolerance) with y as least along m,
+  // the least along m + e t + e^2 s (e -> 0): a climb over the tied face.
+  int breakTie(int y, const Vec3& m, const Vec3& t, const Vec3& s) const {
+    const Vec3List& V = A_.vertices();
+    const double limit = m.dot(V[y]) + kTieTolerance;
+    auto lower = [&](int k, int j) {  // k before j in the perturbed order
+      const double dt = t.dot(V[k] - V[j]);
+      return dt < -kTieTolerance || (dt <= kTieTolerance && s.dot(V[k] - V[j]) < -kTieTolerance);
+    };
+    // Each step strictly lowers the perturbed value; the bound only guards
+    // against tolerance-sized cycles on nearly degenerate hulls.
+    for (int steps = 0, n = static_cast<int>(V.size()); steps < n; ++steps) {
+      bool moved = false;
+      for (const int k : A_.neighbours()[y])
+        if (m.dot(V[k]) <= limit && lower(k, y)) {
+          y = k;
+          moved = true;
+          break;
+        }
+      if (!moved) break;
+    }
+    return y;
+  }
+
   // Whether some direction on the arc may exit less than the best: the least
   // of max(u.(x_b - y1), u.(x_b - y2)) on it (exit_1, exit_2 at its ends). The
   // two are equal where u.(y2 - y1) = 0, at c; the first is the larger before c.
@@ -224,22 +251,47 @@ class GeneralSat {
   }
 
   // Walks b's arc through A's vertex graph from y1 to y2, offering the facet of
-  // each edge of A it crosses; should a degenerate crossing (an arc through a
-  // vertex of the other map) lose the way, screens every arc of A instead.
+  // each edge of A it crosses. Should a degenerate crossing (an arc through a
+  // vertex of the other map) lose the way, tries again from tied supports
+  // broken along the arc, then screens every arc of A.
   bool walk(int b, const Arc& arc, int y1, int y2) {
+    const Way way = follow(b, arc, y1, y2);
+    return way == Way::kLost ? walkFromBrokenTies(b, arc, y1, y2) : way == Way::kArrived;
+  }
+
+  enum class Way { kArrived, kLost, kSeparated };
+
+  Way follow(int b, const Arc& arc, int y1, int y2) {
     int y = y1, entry = -1;
     for (int steps = 0; y != y2; ++steps) {
       int next = -1;
       if (steps < static_cast<int>(A_.edges().size()))
         for (const int a : A_.vertexEdges()[y])
           if (a != entry && crosses(a, arc)) { next = a; break; }
-      if (next < 0) return screen(b, arc);
-      if (!offerEdgeFacet(next, b, arc)) return false;
+      if (next < 0) return Way::kLost;
+      if (!offerEdgeFacet(next, b, arc)) return Way::kSeparated;
       entry = next;
       const auto [v1, v2] = A_.edges()[next];
       y = v1 == y ? v2 : v1;
     }
-    return true;
+    return Way::kArrived;
+  }
+
+  // A support that is a whole face of A (parallel caps) may start or end the
+  // walk at a vertex off the arc's way: takes instead the supports just inside
+  // the arc, along m1 + e t1 and m2 - e t2 (then + e^2 axis at both, for arcs
+  // along an edge arc of A). Facets offered by the lost walk stay offered:
+  // any direction's exit bounds the depth. Out of line (rare), so that the
+  // common walk stays inlined.
+  [[gnu::noinline]] bool walkFromBrokenTies(int b, const Arc& arc, int y1, int y2) {
+    const int z1 = breakTie(y1, arc.m1, arc.axis.cross(arc.m1), arc.axis);
+    const int z2 = breakTie(y2, arc.m2, -arc.axis.cross(arc.m2), arc.axis);
+    // One vertex z supporting both ends (to the tolerance) supports the whole
+    // arc (its region is convex), where the exit is then u.(x_b - z), least
+    // at an end (positive, a sine): no facet on it beats the face pass.
+    if (z1 == z2) return true;
+    const Way way = z1 == y1 && z2 == y2 ? Way::kLost : follow(b, arc, z1, z2);  // no tie: truly lost
+    return way == Way::kLost ? screen(b, arc) : way == Way::kArrived;
   }
 
   bool screen(int b, const Arc& arc) {

@@ -413,6 +413,40 @@ TEST(Sat, GeneralPathMatchesBruteForceSat) {
   EXPECT_GT(apart, 40);
 }
 
+// Cylinders and barrels turned about the vertical only, with exact zeros in
+// their rotations, as they stand in a pile: parallel caps and side edges make
+// supports tie exactly (a whole cap), which the edge walk breaks symbolically.
+TEST(Sat, UprightPairsMatchBruteForceSat) {
+  Random random(11);
+  const ConvexPolyhedron shapes[] = {ConvexPolyhedron::cylinder(0.3, 0.8, 36), ConvexPolyhedron::cylinder(0.45, 0.15, 36),
+                                     ConvexPolyhedron::barrel(0.3, 0.4, 0.5, 36)};
+  int overlapping = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const ConvexPolyhedron& a = shapes[trial % 3];
+    const ConvexPolyhedron& b = shapes[(trial / 3) % 3];
+    const Isometry3 X_WA = pose(random.inBall(0.3), rotation(Vec3::UnitZ(), random.uniform(0, 2 * kPi)));
+    const Isometry3 X_WB = pose(X_WA.translation() + random.inBall(0.8), rotation(Vec3::UnitZ(), random.uniform(0, 2 * kPi)));
+    const Mat3 R_A = X_WA.linear(), R_B = X_WB.linear();
+    double brute = std::numeric_limits<double>::infinity();
+    for (const Vec3& n : a.faceAxes()) brute = std::min(brute, overlapAlong(a, X_WA, b, X_WB, R_A * n));
+    for (const Vec3& n : b.faceAxes()) brute = std::min(brute, overlapAlong(a, X_WA, b, X_WB, R_B * n));
+    for (const Vec3& e_A : a.edgeDirections()) {
+      for (const Vec3& e_B : b.edgeDirections()) {
+        const Vec3 l = (R_A * e_A).cross(R_B * e_B);
+        if (l.norm() >= 1e-8) brute = std::min(brute, overlapAlong(a, X_WA, b, X_WB, l.normalized()));
+      }
+    }
+    if (brute <= 0.0) continue;
+    ++overlapping;
+    for (const SatMode mode : {SatMode::kAllAxes, SatMode::kEarlyExit}) {
+      const Penetration p = penetration(a, X_WA, b, X_WB, mode);
+      ASSERT_NEAR(p.depth, brute, 1e-12) << trial;
+      EXPECT_NEAR(overlapAlong(a, X_WA, b, X_WB, p.normal), p.depth, 1e-12) << trial;
+    }
+  }
+  EXPECT_GT(overlapping, 100);
+}
+
 // ---------------------------------------------------------------------------
 // Compound shapes
 
