@@ -361,6 +361,23 @@ TEST(Sat, BoxFastPathAgreesWithGeneralPath) {
   EXPECT_GT(separated, 1000);
 }
 
+// The least overlap over every face normal and every cross product of edge
+// directions: the SAT by enumeration, the reference for the pruned search.
+double bruteForceSat(const ConvexPolyhedron& a, const Isometry3& X_WA, const ConvexPolyhedron& b,
+                     const Isometry3& X_WB) {
+  const Mat3 R_A = X_WA.linear(), R_B = X_WB.linear();
+  double brute = std::numeric_limits<double>::infinity();
+  for (const Vec3& n : a.faceAxes()) brute = std::min(brute, overlapAlong(a, X_WA, b, X_WB, R_A * n));
+  for (const Vec3& n : b.faceAxes()) brute = std::min(brute, overlapAlong(a, X_WA, b, X_WB, R_B * n));
+  for (const Vec3& e_A : a.edgeDirections()) {
+    for (const Vec3& e_B : b.edgeDirections()) {
+      const Vec3 l = (R_A * e_A).cross(R_B * e_B);
+      if (l.norm() >= 1e-8) brute = std::min(brute, overlapAlong(a, X_WA, b, X_WB, l.normalized()));
+    }
+  }
+  return brute;
+}
+
 // The general path against a brute-force SAT over the same candidate axes
 // (every face axis and every edge-direction cross product, every projection
 // over all vertices): equal for overlapping hulls. For apart hulls kAllAxes
@@ -382,15 +399,7 @@ TEST(Sat, GeneralPathMatchesBruteForceSat) {
     const Mat3 R_B = trial % 5 == 0 ? Mat3(R_A * rotation(Vec3::UnitZ(), random.uniform(0, kPi))) : random.rotation();
     const Isometry3 X_WA = pose(random.inBall(0.3), R_A);
     const Isometry3 X_WB = pose(X_WA.translation() + random.inBall(1.0), R_B);
-    double brute = std::numeric_limits<double>::infinity();
-    for (const Vec3& n : a.faceAxes()) brute = std::min(brute, overlapAlong(a, X_WA, b, X_WB, R_A * n));
-    for (const Vec3& n : b.faceAxes()) brute = std::min(brute, overlapAlong(a, X_WA, b, X_WB, R_B * n));
-    for (const Vec3& e_A : a.edgeDirections()) {
-      for (const Vec3& e_B : b.edgeDirections()) {
-        const Vec3 l = (R_A * e_A).cross(R_B * e_B);
-        if (l.norm() >= 1e-8) brute = std::min(brute, overlapAlong(a, X_WA, b, X_WB, l.normalized()));
-      }
-    }
+    const double brute = bruteForceSat(a, X_WA, b, X_WB);
     const Penetration all = penetration(a, X_WA, b, X_WB, SatMode::kAllAxes);
     if (brute > 0.0) {
       ASSERT_NEAR(all.depth, brute, 1e-12) << trial;
@@ -426,16 +435,7 @@ TEST(Sat, UprightPairsMatchBruteForceSat) {
     const ConvexPolyhedron& b = shapes[(trial / 3) % 3];
     const Isometry3 X_WA = pose(random.inBall(0.3), rotation(Vec3::UnitZ(), random.uniform(0, 2 * kPi)));
     const Isometry3 X_WB = pose(X_WA.translation() + random.inBall(0.8), rotation(Vec3::UnitZ(), random.uniform(0, 2 * kPi)));
-    const Mat3 R_A = X_WA.linear(), R_B = X_WB.linear();
-    double brute = std::numeric_limits<double>::infinity();
-    for (const Vec3& n : a.faceAxes()) brute = std::min(brute, overlapAlong(a, X_WA, b, X_WB, R_A * n));
-    for (const Vec3& n : b.faceAxes()) brute = std::min(brute, overlapAlong(a, X_WA, b, X_WB, R_B * n));
-    for (const Vec3& e_A : a.edgeDirections()) {
-      for (const Vec3& e_B : b.edgeDirections()) {
-        const Vec3 l = (R_A * e_A).cross(R_B * e_B);
-        if (l.norm() >= 1e-8) brute = std::min(brute, overlapAlong(a, X_WA, b, X_WB, l.normalized()));
-      }
-    }
+    const double brute = bruteForceSat(a, X_WA, b, X_WB);
     if (brute <= 0.0) continue;
     ++overlapping;
     for (const SatMode mode : {SatMode::kAllAxes, SatMode::kEarlyExit}) {
