@@ -16,13 +16,14 @@
 // btConvexHullShape of exactly our vertices. Results: docs/benchmarks.md.
 #include <unpile/geometry/sat.hpp>
 
+#include "thread_cpu_clock.hpp"
+
 #include <BulletCollision/CollisionShapes/btBoxShape.h>
 #include <BulletCollision/CollisionShapes/btConvexHullShape.h>
 #include <BulletCollision/NarrowPhaseCollision/btGjkEpa2.h>
 #include <benchmark/benchmark.h>
 
 #include <cmath>
-#include <ctime>
 #include <cstdint>
 #include <memory>
 #include <numbers>
@@ -216,23 +217,16 @@ void BM_Epa(benchmark::State& state, const PairSet& (*set)()) {
   state.SetItemsProcessed(state.iterations());
 }
 
-// Thread CPU time, so that the ratio is not skewed by other processes on a busy machine.
-double cpuSeconds() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
-}
-
 // Both methods over the whole set per iteration, so the ratio comes from one run.
 void BM_Compare(benchmark::State& state, const PairSet& (*set)()) {
   const std::vector<Pair>& pairs = set().pairs;
   double sat_seconds = 0.0, epa_seconds = 0.0;
   for (auto _ : state) {
-    const double t0 = cpuSeconds();
+    const double t0 = bench::threadCpuSeconds();
     for (const Pair& p : pairs) benchmark::DoNotOptimize(sat(p));
-    const double t1 = cpuSeconds();
+    const double t1 = bench::threadCpuSeconds();
     for (const Pair& p : pairs) benchmark::DoNotOptimize(epa(p));
-    const double t2 = cpuSeconds();
+    const double t2 = bench::threadCpuSeconds();
     sat_seconds += t1 - t0;
     epa_seconds += t2 - t1;
   }

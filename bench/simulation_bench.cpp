@@ -10,21 +10,16 @@
 #include <unpile/simulation/generate.hpp>
 #include <unpile/simulation/oracle.hpp>
 
+#include "thread_cpu_clock.hpp"
+
 #include <benchmark/benchmark.h>
 
-#include <ctime>
 #include <map>
 
 namespace unpile {
 namespace {
 
 constexpr std::uint64_t kSeed = 1;
-
-double threadCpuSeconds() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
-}
 
 PileKind kindOf(const benchmark::State& state) { return static_cast<PileKind>(state.range(0)); }
 
@@ -74,13 +69,13 @@ void BM_OracleVsAnalyze(benchmark::State& state) {
   local.support.threads = cascade.support.threads = 1;
   double t_oracle = 0, t_local = 0, t_cascade = 0, simulated = 0;
   for (auto _ : state) {
-    const double t0 = threadCpuSeconds();
+    const double t0 = bench::threadCpuSeconds();
     const OracleResult truth = runOracle(scene, oracle);
-    const double t1 = threadCpuSeconds();
+    const double t1 = bench::threadCpuSeconds();
     benchmark::DoNotOptimize(analyzeScene(scene, local));
-    const double t2 = threadCpuSeconds();
+    const double t2 = bench::threadCpuSeconds();
     benchmark::DoNotOptimize(analyzeScene(scene, cascade));
-    const double t3 = threadCpuSeconds();
+    const double t3 = bench::threadCpuSeconds();
     t_oracle += t1 - t0;
     t_local += t2 - t1;
     t_cascade += t3 - t2;
