@@ -154,37 +154,16 @@ void ConvexPolyhedron::finish() {
         EdgeArc& arc = edge_arcs_[it->second];
         arc.face2 = face;
         arc.axis = faces_[arc.face1].normal.cross(f.normal).normalized();
+        arc.half_angle_secant = std::sqrt(2.0 / (1.0 + faces_[arc.face1].normal.dot(f.normal)));
         continue;
       }
       vertex_edges_[a].push_back(it->second);
       vertex_edges_[b].push_back(it->second);
       edges_.emplace_back(a, b);
-      edge_arcs_.push_back({face, -1, Vec3::Zero()});
+      edge_arcs_.push_back({face, -1, Vec3::Zero(), 1.0});
       neighbours_[a].push_back(b);
       neighbours_[b].push_back(a);
       addDistinctAxis(edge_directions_, (vertices_[b] - vertices_[a]).normalized());
-    }
-  }
-  // The face order: Prim's maximum spanning tree over shared edges, weighted by
-  // the alignment of the normals, so that each face's parent is a neighbour
-  // whose normal is as close as possible (and supports along the two are near).
-  std::vector<std::vector<int>> adjacent(faces_.size());
-  for (const EdgeArc& arc : edge_arcs_) {
-    adjacent[arc.face1].push_back(arc.face2);
-    adjacent[arc.face2].push_back(arc.face1);
-  }
-  std::vector<char> in_tree(faces_.size(), 0);
-  std::vector<std::pair<double, int>> link(faces_.size(), {-kInfinity, -1});  // best alignment to the tree, via
-  link[0] = {kInfinity, -1};
-  for (size_t added = 0; added < faces_.size(); ++added) {
-    int face = -1;
-    for (int f = 0; f < static_cast<int>(faces_.size()); ++f)
-      if (!in_tree[f] && (face < 0 || link[f].first > link[face].first)) face = f;
-    in_tree[face] = 1;
-    face_order_.emplace_back(face, link[face].second);
-    for (const int other : adjacent[face]) {
-      const double alignment = faces_[face].normal.dot(faces_[other].normal);
-      if (!in_tree[other] && alignment > link[other].first) link[other] = {alignment, face};
     }
   }
   // Volume and centroid from a fan of tetrahedra about an interior point.
@@ -203,30 +182,77 @@ void ConvexPolyhedron::finish() {
     }
   }
   centroid_ = volume_ > 0.0 ? Vec3(moment / volume_) : origin;
+  inner_radius_ = kInfinity;
+  for (const Face& f : faces_) inner_radius_ = std::min(inner_radius_, f.offset - f.normal.dot(centroid_));
   for (const Vec3& v : vertices_) aabb_.extend(v);
+  if (static_cast<int>(vertices_.size()) > kSupportScanLimit) buildSupportTable();
 }
 
+namespace {
+// Cells per edge of a face of the direction cube: cells of about 90/8 degrees,
+// near the 10 degree spacing of a 36-gon's vertices.
+constexpr int kCubeCells = 8;
+
+// The cube-map cell of a direction: its dominant axis and sign pick the face
+// of the cube, the other two components (scaled onto the face) the cell.
+int cubeCell(const Vec3& d) {
+  const Vec3 a = d.cwiseAbs();
+  const int k = a.x() >= a.y() ? (a.x() >= a.z() ? 0 : 2) : (a.y() >= a.z() ? 1 : 2);
+  if (!(a[k] > 0.0) || !d.allFinite()) return 0;
+  const double scale = 0.5 * kCubeCells / a[k];  // [-a_k, a_k] onto [0, kCubeCells]
+  const int i = std::min(kCubeCells - 1, static_cast<int>((d[(k + 1) % 3] + a[k]) * scale));
+  const int j = std::min(kCubeCells - 1, static_cast<int>((d[(k + 2) % 3] + a[k]) * scale));
+  return ((2 * k + (d[k] < 0.0 ? 1 : 0)) * kCubeCells + i) * kCubeCells + j;
+}
+
+int scanSupport(const Vec3List& vertices, const Vec3& direction) {
+  int best = 0;
+  double best_value = direction.dot(vertices[0]);
+  for (int i = 1; i < static_cast<int>(vertices.size()); ++i) {
+    const double value = direction.dot(vertices[i]);
+    best = value > best_value ? i : best;
+    best_value = std::max(value, best_value);
+  }
+  return best;
+}
+}  // namespace
+
+void ConvexPolyhedron::buildSupportTable() {
+  support_table_.assign(6 * kCubeCells * kCubeCells, 0);
+  for (int face = 0; face < 6; ++face)
+    for (int i = 0; i < kCubeCells; ++i)
+      for (int j = 0; j < kCubeCells; ++j) {
+        const int k = face / 2;
+        Vec3 centre;
+        centre[k] = face % 2 == 0 ? 1.0 : -1.0;
+        centre[(k + 1) % 3] = -1.0 + (2.0 * i + 1.0) / kCubeCells;
+        centre[(k + 2) % 3] = -1.0 + (2.0 * j + 1.0) / kCubeCells;
+        support_table_[cubeCell(centre)] = scanSupport(vertices_, centre);
+      }
+}
+
+int ConvexPolyhedron::supportStart(const Vec3& direction) const {
+  return support_table_.empty() ? 0 : support_table_[cubeCell(direction)];
+}
+
+// Moves to the best neighbour with conditional moves, so that a climb costs
+// one mispredicted branch, not one per neighbour compared.
 int ConvexPolyhedron::support(const Vec3& direction, int hint) const {
-  const int n = static_cast<int>(vertices_.size());
-  if (n <= kSupportScanLimit) {
-    int best = 0;
-    double best_value = direction.dot(vertices_[0]);
-    for (int i = 1; i < n; ++i) {
-      const double value = direction.dot(vertices_[i]);
-      if (value > best_value) { best_value = value; best = i; }
+  if (support_table_.empty()) return scanSupport(vertices_, direction);
+  int current = hint >= 0 ? hint : supportStart(direction);
+  double value = direction.dot(vertices_[current]);
+  for (;;) {
+    int next = current;
+    double next_value = value;
+    for (const int k : neighbours_[current]) {
+      const double v = direction.dot(vertices_[k]);
+      next = v > next_value ? k : next;
+      next_value = std::max(v, next_value);
     }
-    return best;
+    if (next == current) return current;
+    current = next;
+    value = next_value;
   }
-  int current = hint;
-  double current_value = direction.dot(vertices_[current]);
-  for (bool improved = true; improved;) {
-    improved = false;
-    for (int next : neighbours_[current]) {
-      const double value = direction.dot(vertices_[next]);
-      if (value > current_value) { current = next; current_value = value; improved = true; }
-    }
-  }
-  return current;
 }
 
 Aabb ConvexPolyhedron::aabb(const Isometry3& X_WP) const {

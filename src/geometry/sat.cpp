@@ -62,39 +62,6 @@ Penetration boxBox(const Vec3& a, const Vec3& b, const Mat3& R, const Vec3& t, c
   return done();
 }
 
-// Index of a vertex of P maximising u.v: ConvexPolyhedron::support's hill
-// climbing (exact on a convex polytope), written to move to the best neighbour
-// with conditional moves, so that a climb costs one mispredicted branch, not one
-// per neighbour compared.
-int climb(const ConvexPolyhedron& P, const Vec3& u, int start) {
-  const Vec3List& V = P.vertices();
-  const int n = static_cast<int>(V.size());
-  if (n <= kSupportScanLimit) {
-    int best = 0;
-    double best_value = u.dot(V[0]);
-    for (int i = 1; i < n; ++i) {
-      const double value = u.dot(V[i]);
-      best = value > best_value ? i : best;
-      best_value = std::max(value, best_value);
-    }
-    return best;
-  }
-  int current = start;
-  double value = u.dot(V[current]);
-  for (;;) {
-    int next = current;
-    double next_value = value;
-    for (const int k : P.neighbours()[current]) {
-      const double v = u.dot(V[k]);
-      next = v > next_value ? k : next;
-      next_value = std::max(v, next_value);
-    }
-    if (next == current) return current;
-    current = next;
-    value = next_value;
-  }
-}
-
 // The least value of u.w over the great-circle arc from unit p to unit q (less
 // than half a turn, counter-clockwise about the unit `axis`): at an end, or at
 // the trough, the direction of -w projected onto the arc's plane, if it lies
@@ -114,28 +81,39 @@ double minOnArc(const Vec3& p, const Vec3& q, const Vec3& axis, const Vec3& w) {
 // and the points where an edge arc of B crosses a reflected edge arc of A on
 // the Gauss map, whose supports are the two edges (Gregorius 2013).
 //
-// Faces: supports are hill-climbed over the faces in the order of
-// ConvexPolyhedron::faceOrder, each from a neighbour's, so that most climbs
-// take a step or two; B's faces first, all of them (their supports serve the
-// edges), then A's, each only if its neighbour's support leaves it a chance.
+// Most of these directions cannot win, and are dropped by lower bounds of the
+// exit before any support is searched: A contains the ball of radius
+// A.innerRadius() about its centroid c_A, so min_A u <= u.c_A - innerRadius,
+// and likewise for B. For one of B's faces (max_B known) or edges (max_B =
+// u.x_b along its arc), and one of A's faces, that bound is a dot product in
+// the frame the feature lives in. The best exit is seeded at the face of each
+// hull that this bound favours, so that the rest can be dropped from the start.
+//
+// Faces: a face not dropped by the ball bound gets the vertex that A's (or
+// B's) support table gives for its normal, z, and is climbed from there only
+// if the bound min_A u <= u.z still leaves it a chance.
 //
 // Edges: along the arc of an edge b of B, from its face normal m1 to m2, the
 // support y of A (its minimum along u) changes exactly where the arc crosses
 // an arc of A, i.e. at the facets that b spans. So an arc with the same
 // support y1 = y2 at both ends spans none (the region of y is convex), and the
 // others are walked through A's vertex graph from y1 to y2. Before walking, an
-// arc is skipped when no direction on it can beat the best exit found: there
+// arc is skipped when no direction on it can beat the best exit found: by the
+// ball bound, then by
 //   exit(u) = u.x_b - min_A u >= max(u.(x_b - y1), u.(x_b - y2))
-// (x_b on the edge), whose least value on the arc has a closed form.
+// (x_b on the edge), whose least value on the arc has a closed form. The
+// supports at an arc's ends are climbed only when the ball bound lets it pass.
 class GeneralSat {
  public:
   GeneralSat(const ConvexPolyhedron& A, const ConvexPolyhedron& B, const Mat3& R_AB, const Vec3& p_AB, SatMode mode)
-      : A_(A), B_(B), R_AB_(R_AB), R_BA_(R_AB.transpose()), p_AB_(p_AB), early_(mode == SatMode::kEarlyExit) {}
+      : A_(A), B_(B), R_AB_(R_AB), R_BA_(R_AB.transpose()), p_AB_(p_AB), early_(mode == SatMode::kEarlyExit),
+        centroid_B_(R_AB * B.centroid() + p_AB), centroid_A_in_B_(R_BA_ * (A.centroid() - p_AB)) {}
 
   Penetration run(const Mat3& R_WA) {
+    findCentroidSupports();
     if (early_ && separatedAlongCentroids()) return {best_, R_WA * normal_A_};
     // Each returns false at a separating axis in early-exit mode.
-    if (offerFacesOfB() && offerFacesOfA()) offerEdgesOfB();
+    if (seedBest() && offerFacesOfB() && offerFacesOfA()) offerEdgesOfB();
     return {best_, R_WA * normal_A_};
   }
 
@@ -145,62 +123,110 @@ class GeneralSat {
     Vec3 m1, m2, axis, x_b;
   };
 
+  // A's support towards B's centroid and B's towards A's.
+  void findCentroidSupports() {
+    centre_axis_ = (centroid_B_ - A_.centroid()).normalized();  // A's centroid towards B's
+    if (!centre_axis_.allFinite()) centre_axis_ = Vec3::UnitZ();
+    start_A_ = A_.support(centre_axis_);
+    start_B_ = B_.support(-(R_BA_ * centre_axis_));
+  }
+
   // Apart hulls are usually apart along the line of centroids: one pair of supports.
   bool separatedAlongCentroids() {
-    const Vec3 axis = (R_AB_ * B_.centroid() + p_AB_ - A_.centroid()).normalized();  // A's centroid towards B's
-    if (!axis.allFinite()) return false;
-    const Vec3 axis_B = R_BA_ * axis;
-    const double max_A = axis.dot(A_.vertices()[climb(A_, axis, 0)]);
-    const double min_B = axis_B.dot(B_.vertices()[climb(B_, -axis_B, 0)]) + axis.dot(p_AB_);
+    const double max_A = centre_axis_.dot(A_.vertices()[start_A_]);
+    const double min_B = centre_axis_.dot(R_AB_ * B_.vertices()[start_B_] + p_AB_);
     if (max_A - min_B >= 0.0) return false;
     best_ = max_A - min_B;  // not a facet normal: only ever the answer as a separating axis
-    normal_A_ = -axis;
+    normal_A_ = -centre_axis_;
     return true;
+  }
+
+  // The ball bounds of every face's exit; the exit at the least of each hull.
+  bool seedBest() {
+    const int faces_B = static_cast<int>(B_.faces().size()), faces_A = static_cast<int>(A_.faces().size());
+    normal_B_.resize(faces_B);
+    support_A_.assign(faces_B, -1);
+    exit_B_.resize(faces_B);
+    bound_B_.resize(faces_B);
+    bound_A_.resize(faces_A);
+    int least_B = 0, least_A = 0;
+    for (int f = 0; f < faces_B; ++f) {
+      const Face& face = B_.faces()[f];
+      bound_B_[f] = face.offset - face.normal.dot(centroid_A_in_B_) + A_.innerRadius();
+      if (bound_B_[f] < bound_B_[least_B]) least_B = f;
+    }
+    for (int g = 0; g < faces_A; ++g) {
+      const Face& face = A_.faces()[g];
+      bound_A_[g] = face.offset - face.normal.dot(centroid_B_) + B_.innerRadius();
+      if (bound_A_[g] < bound_A_[least_A]) least_A = g;
+    }
+    return climbFaceOfB(least_B) && offerFaceOfA(least_A, /*climb=*/true);
   }
 
   // B's face normals u = m, keeping A's supports there for the edge arcs.
   bool offerFacesOfB() {
-    normal_B_.resize(B_.faces().size());
-    support_A_.resize(B_.faces().size());
-    exit_B_.resize(B_.faces().size());
-    for (const auto& [f, parent] : B_.faceOrder()) {
+    for (int f = 0; f < static_cast<int>(B_.faces().size()); ++f) {
+      if (support_A_[f] >= 0 || bound_B_[f] >= best_) continue;  // the seed, or cannot win
       const Face& face = B_.faces()[f];
       const Vec3 m = R_AB_ * face.normal;
-      const int y = climb(A_, -m, parent < 0 ? 0 : support_A_[parent]);
-      normal_B_[f] = m;
-      support_A_[f] = y;
-      exit_B_[f] = face.offset + m.dot(p_AB_ - A_.vertices()[y]);
-      if (!offer(m, exit_B_[f])) return false;
+      const int z = A_.supportStart(-m);
+      if (face.offset + m.dot(p_AB_ - A_.vertices()[z]) >= best_) continue;  // min_A m <= m.z
+      if (!climbFaceOfB(f, m, z)) return false;
     }
     return true;
   }
 
-  // A's face normals n, reflected: u = -n, exit = offset - min_B n. As
-  // min_B n <= n.z for any vertex z of B, the parent face's support z gives a
-  // lower bound of the exit first: a face that cannot win is not climbed (and
-  // passes z on to its children).
+  bool climbFaceOfB(int f) {
+    const Vec3 m = R_AB_ * B_.faces()[f].normal;
+    return climbFaceOfB(f, m, A_.supportStart(-m));
+  }
+
+  bool climbFaceOfB(int f, const Vec3& m, int start) {
+    const int y = A_.support(-m, start);
+    normal_B_[f] = m;
+    support_A_[f] = y;
+    exit_B_[f] = B_.faces()[f].offset + m.dot(p_AB_ - A_.vertices()[y]);
+    return offer(m, exit_B_[f]);
+  }
+
+  // A's face normals n, reflected: u = -n, exit = offset - min_B n, bounded
+  // by offset - n.z with z from B's support table before climbing.
   bool offerFacesOfA() {
-    support_B_.resize(A_.faces().size());
-    for (const auto& [g, parent] : A_.faceOrder()) {
-      const Face& face = A_.faces()[g];
-      const Vec3 n_B = R_BA_ * face.normal;
-      const double offset = face.offset - face.normal.dot(p_AB_);  // in B's frame: exit = offset - min_B n_B
-      int z = parent < 0 ? climb(B_, -n_B, 0) : support_B_[parent];
-      if (parent >= 0 && offset - n_B.dot(B_.vertices()[z]) < best_) z = climb(B_, -n_B, z);
-      support_B_[g] = z;
-      if (!offer(-face.normal, offset - n_B.dot(B_.vertices()[z]))) return false;
-    }
+    for (int g = 0; g < static_cast<int>(A_.faces().size()); ++g)
+      if (bound_A_[g] < best_ && !offerFaceOfA(g, /*climb=*/false)) return false;
     return true;
+  }
+
+  bool offerFaceOfA(int g, bool climb) {
+    const Face& face = A_.faces()[g];
+    const Vec3 n_B = R_BA_ * face.normal;
+    const double offset = face.offset - face.normal.dot(p_AB_);  // in B's frame: exit = offset - min_B n_B
+    int z = B_.supportStart(-n_B);
+    if (!climb && offset - n_B.dot(B_.vertices()[z]) >= best_) return true;
+    z = B_.support(-n_B, z);
+    return offer(-face.normal, offset - n_B.dot(B_.vertices()[z]));
   }
 
   bool offerEdgesOfB() {
     for (int b = 0; b < static_cast<int>(B_.edges().size()); ++b) {
       const EdgeArc& edge_arc = B_.edgeArcs()[b];
-      const int y1 = support_A_[edge_arc.face1], y2 = support_A_[edge_arc.face2];
-      if (y1 == y2) continue;  // spans no facet
-      const Arc arc{normal_B_[edge_arc.face1], normal_B_[edge_arc.face2], R_AB_ * edge_arc.axis,
-                    R_AB_ * B_.vertices()[B_.edges()[b].first] + p_AB_};
-      if (mayWin(arc, exit_B_[edge_arc.face1], exit_B_[edge_arc.face2], y1, y2) && !walk(b, arc, y1, y2)) return false;
+      const int f1 = edge_arc.face1, f2 = edge_arc.face2;
+      if (support_A_[f1] >= 0 && support_A_[f1] == support_A_[f2]) continue;  // spans no facet
+      // The ball bound, in B's frame: exit(u) >= u.(x_b - c_A) + A.innerRadius()
+      // on the arc, where the faces' bounds are its values at the ends. First
+      // the chord bound (EdgeArc::half_angle_secant), then the exact least value.
+      const double inner = A_.innerRadius(), at_ends = std::min(bound_B_[f1], bound_B_[f2]) - inner;
+      if (inner + (at_ends >= 0.0 ? at_ends : at_ends * edge_arc.half_angle_secant) >= best_) continue;
+      const Vec3& x_b = B_.vertices()[B_.edges()[b].first];
+      if (minOnArc(B_.faces()[f1].normal, B_.faces()[f2].normal, edge_arc.axis, x_b - centroid_A_in_B_) + inner >=
+          best_)
+        continue;
+      if (support_A_[f1] < 0 && !climbFaceOfB(f1)) return false;
+      if (support_A_[f2] < 0 && !climbFaceOfB(f2)) return false;
+      const int y1 = support_A_[f1], y2 = support_A_[f2];
+      if (y1 == y2) continue;
+      const Arc arc{normal_B_[f1], normal_B_[f2], R_AB_ * edge_arc.axis, R_AB_ * x_b + p_AB_};
+      if (mayWin(arc, exit_B_[f1], exit_B_[f2], y1, y2) && !walk(b, arc, y1, y2)) return false;
     }
     return true;
   }
@@ -320,7 +346,7 @@ class GeneralSat {
     // It may win: the exact supports, in case rounding put u just off an arc's
     // end (ill-conditioned for nearly parallel edges), so that depth and normal agree.
     const Vec3 u = l / length, u_B = R_BA_ * u;
-    const int support_B = climb(B_, u_B, B_.edges()[b].first), support_A = climb(A_, -u, A_.edges()[a].first);
+    const int support_B = B_.support(u_B, B_.edges()[b].first), support_A = A_.support(-u, A_.edges()[a].first);
     return offer(u, u_B.dot(B_.vertices()[support_B]) + u.dot(p_AB_ - A_.vertices()[support_A]));
   }
 
@@ -338,18 +364,22 @@ class GeneralSat {
   Mat3 R_AB_, R_BA_;
   Vec3 p_AB_;
   bool early_;
+  Vec3 centroid_B_, centroid_A_in_B_;  // each in the other's frame
+  Vec3 centre_axis_;
+  int start_A_ = 0, start_B_ = 0;
   double best_ = kInfinity;
   Vec3 normal_A_ = Vec3::UnitZ();
-  // Per face, per thread (no allocation per query): B's normals in A's frame,
-  // A's supports along them and their exits; B's supports along A's normals.
+  // Per face, per thread (no allocation per query): the ball bounds of the
+  // exits; for B's faces, A's support (-1 until climbed) with the normal in A's
+  // frame and the exit.
+  static thread_local std::vector<double> bound_B_, bound_A_, exit_B_;
   static thread_local Vec3List normal_B_;
-  static thread_local std::vector<int> support_A_, support_B_;
-  static thread_local std::vector<double> exit_B_;
+  static thread_local std::vector<int> support_A_;
 };
 
+thread_local std::vector<double> GeneralSat::bound_B_, GeneralSat::bound_A_, GeneralSat::exit_B_;
 thread_local Vec3List GeneralSat::normal_B_;
-thread_local std::vector<int> GeneralSat::support_A_, GeneralSat::support_B_;
-thread_local std::vector<double> GeneralSat::exit_B_;
+thread_local std::vector<int> GeneralSat::support_A_;
 
 }  // namespace
 

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <numbers>
 #include <vector>
 
@@ -97,21 +98,40 @@ TEST(Polyhedron, EdgeArcsJoinTheFacesOfEachEdge) {
   for (size_t v = 0; v < incident.size(); ++v) EXPECT_EQ(barrel.vertexEdges()[v].size(), size_t(incident[v]));
 }
 
-// The face order visits every face once, each after an adjacent parent.
-TEST(Polyhedron, FaceOrderIsASpanningTreeOfAdjacentFaces) {
-  const ConvexPolyhedron cyl = ConvexPolyhedron::cylinder(0.3, 0.9, 36);
-  ASSERT_EQ(cyl.faceOrder().size(), cyl.faces().size());
-  std::vector<char> visited(cyl.faces().size(), 0);
-  EXPECT_EQ(cyl.faceOrder()[0].second, -1);
-  for (const auto& [face, parent] : cyl.faceOrder()) {
-    EXPECT_FALSE(visited[face]);
-    visited[face] = 1;
-    if (parent < 0) continue;
-    EXPECT_TRUE(visited[parent]);
-    const bool adjacent = std::any_of(cyl.edgeArcs().begin(), cyl.edgeArcs().end(), [&](const EdgeArc& arc) {
-      return (arc.face1 == face && arc.face2 == parent) || (arc.face1 == parent && arc.face2 == face);
-    });
-    EXPECT_TRUE(adjacent) << face << " " << parent;
+// Without a hint the climb starts at the support table's vertex for the
+// direction's cube-map cell: still exact, on a hull of 200 points on a sphere
+// and a barrel, along random directions and the cube's axes and cell borders;
+// degenerate directions still give a vertex.
+TEST(Polyhedron, SupportFromTheTableMatchesScan) {
+  Vec3List points;
+  for (int k = 0; k < 200; ++k) {  // a Fibonacci sphere
+    const double z = 1.0 - (2.0 * k + 1.0) / 200.0, angle = k * std::numbers::pi * (3.0 - std::sqrt(5.0));
+    points.emplace_back(std::sqrt(1.0 - z * z) * std::cos(angle), std::sqrt(1.0 - z * z) * std::sin(angle), z);
+  }
+  const ConvexPolyhedron ball = ConvexPolyhedron::hull(points);
+  const ConvexPolyhedron barrel = ConvexPolyhedron::barrel(0.25, 0.3, 0.8, 36);
+  ASSERT_GT(ball.vertices().size(), 24u);
+  Vec3List directions;
+  for (int k = 0; k < 2000; ++k)
+    directions.push_back(Vec3(std::sin(k * 1.3), std::cos(k * 0.7), std::sin(k * 2.1 + 0.3)).normalized());
+  for (int axis = 0; axis < 3; ++axis)
+    for (const double border : {-1.0, -0.5, 0.0, 0.25, 1.0}) {
+      Vec3 d = Vec3::Zero();
+      d[axis] = 1.0;
+      d[(axis + 1) % 3] = border;
+      directions.push_back(d);
+      directions.push_back(-d);
+    }
+  for (const ConvexPolyhedron* hull : {&ball, &barrel})
+    for (const Vec3& d : directions) {
+      double best = -1e9;
+      for (const Vec3& v : hull->vertices()) best = std::max(best, d.dot(v));
+      EXPECT_NEAR(d.dot(hull->vertices()[hull->support(d)]), best, 1e-12);
+    }
+  for (const Vec3& d : {Vec3(Vec3::Zero()), Vec3(std::nan(""), 0.0, 1.0)}) {
+    const int start = ball.supportStart(d);
+    EXPECT_GE(start, 0);
+    EXPECT_LT(start, static_cast<int>(ball.vertices().size()));
   }
 }
 

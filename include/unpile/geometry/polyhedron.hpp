@@ -28,6 +28,10 @@ struct Face {
 struct EdgeArc {
   int face1 = -1, face2 = -1;  // the two adjacent faces: the arc runs from face1's normal to face2's
   Vec3 axis;                   // unit normal1 x normal2: along the edge
+  // 1 / cos(half the arc's angle): a unit u on the arc is (l n1 + (1 - l) n2) / s
+  // with l in [0, 1] and s >= cos(half the angle), so u.w >= min(n1.w, n2.w) * this
+  // when that minimum is negative (and >= it otherwise).
+  double half_angle_secant = 1.0;
 };
 
 struct Aabb {
@@ -60,30 +64,35 @@ class ConvexPolyhedron {
   const std::vector<EdgeArc>& edgeArcs() const { return edge_arcs_; }
   // Per vertex, the indices into edges() of its edges.
   const std::vector<std::vector<int>>& vertexEdges() const { return vertex_edges_; }
-  // The faces in an order where each but the first comes with an adjacent face
-  // earlier in the order (-1 for the first) whose normal is close, so that
-  // supports along all face normals can be hill-climbed each from its parent's.
-  const std::vector<std::pair<int, int>>& faceOrder() const { return face_order_; }
   // Unit directions, one per class of parallel/antiparallel edges (a box has 3).
   const Vec3List& edgeDirections() const { return edge_directions_; }
   // Unit face normals, one per class of parallel/antiparallel faces (a box has 3).
   const Vec3List& faceAxes() const { return face_axes_; }
   const Vec3& centroid() const { return centroid_; }
+  // Radius of the largest ball about the centroid inside the hull (its least
+  // distance to a face plane): min over the hull of u.x <= u.centroid - innerRadius.
+  double innerRadius() const { return inner_radius_; }
   double volume() const { return volume_; }
   const Aabb& localAabb() const { return aabb_; }
   // Half extents when this is an axis-aligned box centred on the origin
   // (enables the 15-axis box-box fast path of the separating axis test).
   const std::optional<Vec3>& boxHalfExtents() const { return box_half_extents_; }
 
-  // Index of a vertex maximising direction . v. Hill-climbs the vertex graph from
-  // `hint` (exact on a convex polytope: a vertex with no better neighbour is a
-  // global maximum); small hulls are scanned directly.
-  int support(const Vec3& direction, int hint = 0) const;
+  // Index of a vertex maximising direction . v. Hill-climbs the vertex graph
+  // (exact on a convex polytope: a vertex with no better neighbour is a global
+  // maximum) from `hint`, or without one from supportStart(direction); small
+  // hulls are scanned directly.
+  int support(const Vec3& direction, int hint = -1) const;
+  // A vertex near the support along `direction`, from a lookup table: the
+  // support at the centre of the direction's cell on a cube map of directions,
+  // a step or two from the exact one on the hulls that are climbed.
+  int supportStart(const Vec3& direction) const;
   // World-frame AABB of the polyhedron posed at X_WP.
   Aabb aabb(const Isometry3& X_WP) const;
 
  private:
-  void finish();  // derives edges, adjacency, arcs, face order, axes and mass properties from faces
+  void buildSupportTable();
+  void finish();  // derives edges, adjacency, arcs, support table, axes and mass properties from faces
 
   Vec3List vertices_;
   std::vector<Face> faces_;
@@ -91,10 +100,11 @@ class ConvexPolyhedron {
   std::vector<std::vector<int>> neighbours_;
   std::vector<EdgeArc> edge_arcs_;
   std::vector<std::vector<int>> vertex_edges_;
-  std::vector<std::pair<int, int>> face_order_;
+  std::vector<int> support_table_;  // per cube-map cell; empty for scanned hulls
   Vec3List edge_directions_;
   Vec3List face_axes_;
   Vec3 centroid_ = Vec3::Zero();
+  double inner_radius_ = 0.0;
   double volume_ = 0.0;
   Aabb aabb_;
   std::optional<Vec3> box_half_extents_;
