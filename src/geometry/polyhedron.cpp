@@ -143,6 +143,7 @@ void ConvexPolyhedron::finish() {
   std::map<std::pair<int, int>, int> edge_index;  // (a < b) -> index into edges_
   neighbours_.assign(vertices_.size(), {});
   vertex_edges_.assign(vertices_.size(), {});
+  face_edges_.assign(faces_.size(), {});
   for (int face = 0; face < static_cast<int>(faces_.size()); ++face) {
     const Face& f = faces_[face];
     addDistinctAxis(face_axes_, f.normal);
@@ -150,11 +151,13 @@ void ConvexPolyhedron::finish() {
       int a = f.vertices[i], b = f.vertices[(i + 1) % f.vertices.size()];
       if (a > b) std::swap(a, b);
       const auto [it, inserted] = edge_index.emplace(std::make_pair(a, b), static_cast<int>(edges_.size()));
+      face_edges_[face].push_back(it->second);
       if (!inserted) {  // the edge's second face: now its arc is known
         EdgeArc& arc = edge_arcs_[it->second];
         arc.face2 = face;
         arc.axis = faces_[arc.face1].normal.cross(f.normal).normalized();
         arc.half_angle_secant = std::sqrt(2.0 / (1.0 + faces_[arc.face1].normal.dot(f.normal)));
+        largest_half_angle_secant_ = std::max(largest_half_angle_secant_, arc.half_angle_secant);
         continue;
       }
       vertex_edges_[a].push_back(it->second);

@@ -113,7 +113,9 @@ class GeneralSat {
     findCentroidSupports();
     if (early_ && separatedAlongCentroids()) return {best_, R_WA * normal_A_};
     // Each returns false at a separating axis in early-exit mode.
-    if (seedBest() && offerFacesOfB() && offerFacesOfA()) offerEdgesOfB();
+    if (!seedBest()) return {best_, R_WA * normal_A_};
+    findActiveFacesOfB();
+    if (offerFacesOfB() && offerFacesOfA()) offerEdgesOfB();
     return {best_, R_WA * normal_A_};
   }
 
@@ -149,23 +151,52 @@ class GeneralSat {
     exit_B_.resize(faces_B);
     bound_B_.resize(faces_B);
     bound_A_.resize(faces_A);
-    int least_B = 0, least_A = 0;
-    for (int f = 0; f < faces_B; ++f) {
-      const Face& face = B_.faces()[f];
-      bound_B_[f] = face.offset - face.normal.dot(centroid_A_in_B_) + A_.innerRadius();
-      if (bound_B_[f] < bound_B_[least_B]) least_B = f;
-    }
-    for (int g = 0; g < faces_A; ++g) {
-      const Face& face = A_.faces()[g];
-      bound_A_[g] = face.offset - face.normal.dot(centroid_B_) + B_.innerRadius();
-      if (bound_A_[g] < bound_A_[least_A]) least_A = g;
-    }
+    const int least_B = ballBounds(B_, centroid_A_in_B_, A_.innerRadius(), bound_B_.data());
+    const int least_A = ballBounds(A_, centroid_B_, B_.innerRadius(), bound_A_.data());
     return climbFaceOfB(least_B) && offerFaceOfA(least_A, /*climb=*/true);
   }
 
+  // Per face of P, offset - normal.c + inner: the ball bound of the exit along
+  // its normal (for B's faces) or reflected normal (for A's), the other hull's
+  // centroid c given in P's frame. Returns the face of the least.
+  static int ballBounds(const ConvexPolyhedron& P, const Vec3& c, double inner, double* bounds) {
+    int least = 0;
+    double least_bound = kInfinity;
+    for (int f = 0; f < static_cast<int>(P.faces().size()); ++f) {
+      const Face& face = P.faces()[f];
+      const double bound = face.offset - face.normal.dot(c) + inner;
+      bounds[f] = bound;
+      least = bound < least_bound ? f : least;
+      least_bound = std::min(bound, least_bound);
+    }
+    return least;
+  }
+
+  // The faces of B whose normal or edge arcs may still beat the best exit,
+  // by the ball bounds. A face's exit is at least its bound b_f; so is its
+  // arcs' where b_f >= c = A.innerRadius(), and otherwise (see offerEdgesOfB)
+  // at least c + (b_f - c) * secant, secant <= B.largestHalfAngleSecant().
+  // So with both faces' bounds at least
+  //   T = best                         if best >= c,
+  //   T = c + (best - c) / secant_max  otherwise (then T >= best),
+  // neither the faces nor the arc between them can win.
+  void findActiveFacesOfB() {
+    const double inner = A_.innerRadius();
+    active_threshold_ = best_ >= inner ? best_ : inner + (best_ - inner) / B_.largestHalfAngleSecant();
+    active_B_.resize(B_.faces().size());
+    int count = 0;
+    for (int f = 0; f < static_cast<int>(B_.faces().size()); ++f) {
+      active_B_[count] = f;
+      count += bound_B_[f] < active_threshold_ ? 1 : 0;
+    }
+    active_B_.resize(count);
+  }
+
+  bool isActive(int f) const { return bound_B_[f] < active_threshold_; }
+
   // B's face normals u = m, keeping A's supports there for the edge arcs.
   bool offerFacesOfB() {
-    for (int f = 0; f < static_cast<int>(B_.faces().size()); ++f) {
+    for (const int f : active_B_) {
       if (support_A_[f] >= 0 || bound_B_[f] >= best_) continue;  // the seed, or cannot win
       const Face& face = B_.faces()[f];
       const Vec3 m = R_AB_ * face.normal;
@@ -207,28 +238,37 @@ class GeneralSat {
     return offer(-face.normal, offset - n_B.dot(B_.vertices()[z]));
   }
 
+  // The edges of the active faces of B, each once (from its first active face).
   bool offerEdgesOfB() {
-    for (int b = 0; b < static_cast<int>(B_.edges().size()); ++b) {
-      const EdgeArc& edge_arc = B_.edgeArcs()[b];
-      const int f1 = edge_arc.face1, f2 = edge_arc.face2;
-      if (support_A_[f1] >= 0 && support_A_[f1] == support_A_[f2]) continue;  // spans no facet
-      // The ball bound, in B's frame: exit(u) >= u.(x_b - c_A) + A.innerRadius()
-      // on the arc, where the faces' bounds are its values at the ends. First
-      // the chord bound (EdgeArc::half_angle_secant), then the exact least value.
-      const double inner = A_.innerRadius(), at_ends = std::min(bound_B_[f1], bound_B_[f2]) - inner;
-      if (inner + (at_ends >= 0.0 ? at_ends : at_ends * edge_arc.half_angle_secant) >= best_) continue;
-      const Vec3& x_b = B_.vertices()[B_.edges()[b].first];
-      if (minOnArc(B_.faces()[f1].normal, B_.faces()[f2].normal, edge_arc.axis, x_b - centroid_A_in_B_) + inner >=
-          best_)
-        continue;
-      if (support_A_[f1] < 0 && !climbFaceOfB(f1)) return false;
-      if (support_A_[f2] < 0 && !climbFaceOfB(f2)) return false;
-      const int y1 = support_A_[f1], y2 = support_A_[f2];
-      if (y1 == y2) continue;
-      const Arc arc{normal_B_[f1], normal_B_[f2], R_AB_ * edge_arc.axis, R_AB_ * x_b + p_AB_};
-      if (mayWin(arc, exit_B_[f1], exit_B_[f2], y1, y2) && !walk(b, arc, y1, y2)) return false;
-    }
+    for (const int f : active_B_)
+      for (const int b : B_.faceEdges()[f]) {
+        const EdgeArc& edge_arc = B_.edgeArcs()[b];
+        const int other = edge_arc.face1 == f ? edge_arc.face2 : edge_arc.face1;
+        if (other < f && isActive(other)) continue;  // offered from `other`
+        if (!offerEdgeOfB(b)) return false;
+      }
     return true;
+  }
+
+  bool offerEdgeOfB(int b) {
+    const EdgeArc& edge_arc = B_.edgeArcs()[b];
+    const int f1 = edge_arc.face1, f2 = edge_arc.face2;
+    if (support_A_[f1] >= 0 && support_A_[f1] == support_A_[f2]) return true;  // spans no facet
+    // The ball bound, in B's frame: exit(u) >= u.(x_b - c_A) + A.innerRadius()
+    // on the arc, where the faces' bounds are its values at the ends. First
+    // the chord bound (EdgeArc::half_angle_secant), then the exact least value.
+    const double inner = A_.innerRadius(), at_ends = std::min(bound_B_[f1], bound_B_[f2]) - inner;
+    if (inner + std::min(at_ends, at_ends * edge_arc.half_angle_secant) >= best_) return true;  // secant >= 1
+    const Vec3& x_b = B_.vertices()[B_.edges()[b].first];
+    if (minOnArc(B_.faces()[f1].normal, B_.faces()[f2].normal, edge_arc.axis, x_b - centroid_A_in_B_) + inner >=
+        best_)
+      return true;
+    if (support_A_[f1] < 0 && !climbFaceOfB(f1)) return false;
+    if (support_A_[f2] < 0 && !climbFaceOfB(f2)) return false;
+    const int y1 = support_A_[f1], y2 = support_A_[f2];
+    if (y1 == y2) return true;
+    const Arc arc{normal_B_[f1], normal_B_[f2], R_AB_ * edge_arc.axis, R_AB_ * x_b + p_AB_};
+    return !mayWin(arc, exit_B_[f1], exit_B_[f2], y1, y2) || walk(b, arc, y1, y2);
   }
 
   // Among the vertices of A tied (to kTieTolerance) with y as least along m,
@@ -367,6 +407,7 @@ class GeneralSat {
   Vec3 centroid_B_, centroid_A_in_B_;  // each in the other's frame
   Vec3 centre_axis_;
   int start_A_ = 0, start_B_ = 0;
+  double active_threshold_ = kInfinity;
   double best_ = kInfinity;
   Vec3 normal_A_ = Vec3::UnitZ();
   // Per face, per thread (no allocation per query): the ball bounds of the
@@ -374,12 +415,12 @@ class GeneralSat {
   // frame and the exit.
   static thread_local std::vector<double> bound_B_, bound_A_, exit_B_;
   static thread_local Vec3List normal_B_;
-  static thread_local std::vector<int> support_A_;
+  static thread_local std::vector<int> support_A_, active_B_;
 };
 
 thread_local std::vector<double> GeneralSat::bound_B_, GeneralSat::bound_A_, GeneralSat::exit_B_;
 thread_local Vec3List GeneralSat::normal_B_;
-thread_local std::vector<int> GeneralSat::support_A_;
+thread_local std::vector<int> GeneralSat::support_A_, GeneralSat::active_B_;
 
 }  // namespace
 

@@ -96,6 +96,15 @@ TEST(Polyhedron, EdgeArcsJoinTheFacesOfEachEdge) {
     }
   }
   for (size_t v = 0; v < incident.size(); ++v) EXPECT_EQ(barrel.vertexEdges()[v].size(), size_t(incident[v]));
+  // Each face lists its own edges, one per side.
+  for (size_t f = 0; f < barrel.faces().size(); ++f) {
+    const std::vector<int>& edges = barrel.faceEdges()[f];
+    EXPECT_EQ(edges.size(), barrel.faces()[f].vertices.size());
+    for (const int e : edges)
+      EXPECT_TRUE(barrel.edgeArcs()[e].face1 == static_cast<int>(f) || barrel.edgeArcs()[e].face2 == static_cast<int>(f));
+  }
+  // The sharpest edges of a cylinder join a cap to a side: a quarter turn.
+  EXPECT_NEAR(ConvexPolyhedron::cylinder(0.3, 0.9, 36).largestHalfAngleSecant(), std::sqrt(2.0), 1e-12);
 }
 
 // Without a hint the climb starts at the support table's vertex for the

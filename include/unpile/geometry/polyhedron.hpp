@@ -64,6 +64,10 @@ class ConvexPolyhedron {
   const std::vector<EdgeArc>& edgeArcs() const { return edge_arcs_; }
   // Per vertex, the indices into edges() of its edges.
   const std::vector<std::vector<int>>& vertexEdges() const { return vertex_edges_; }
+  // Per face, the indices into edges() of its edges.
+  const std::vector<std::vector<int>>& faceEdges() const { return face_edges_; }
+  // The largest EdgeArc::half_angle_secant: of the sharpest edge.
+  double largestHalfAngleSecant() const { return largest_half_angle_secant_; }
   // Unit directions, one per class of parallel/antiparallel edges (a box has 3).
   const Vec3List& edgeDirections() const { return edge_directions_; }
   // Unit face normals, one per class of parallel/antiparallel faces (a box has 3).
@@ -100,6 +104,8 @@ class ConvexPolyhedron {
   std::vector<std::vector<int>> neighbours_;
   std::vector<EdgeArc> edge_arcs_;
   std::vector<std::vector<int>> vertex_edges_;
+  std::vector<std::vector<int>> face_edges_;
+  double largest_half_angle_secant_ = 1.0;
   std::vector<int> support_table_;  // per cube-map cell; empty for scanned hulls
   Vec3List edge_directions_;
   Vec3List face_axes_;
