@@ -198,14 +198,17 @@ constexpr int kCubeCells = 8;
 
 // The cube-map cell of a direction: its dominant axis and sign pick the face
 // of the cube, the other two components (scaled onto the face) the cell.
+// Free of branches (the axis is data, not a pattern a predictor can learn);
+// the clamps send a zero or non-finite direction (NaN) to a valid cell.
 int cubeCell(const Vec3& d) {
   const Vec3 a = d.cwiseAbs();
-  const int k = a.x() >= a.y() ? (a.x() >= a.z() ? 0 : 2) : (a.y() >= a.z() ? 1 : 2);
-  if (!(a[k] > 0.0) || !d.allFinite()) return 0;
+  int k = a.x() >= a.y() ? 0 : 1;
+  k = a[k] >= a.z() ? k : 2;
   const double scale = 0.5 * kCubeCells / a[k];  // [-a_k, a_k] onto [0, kCubeCells]
-  const int i = std::min(kCubeCells - 1, static_cast<int>((d[(k + 1) % 3] + a[k]) * scale));
-  const int j = std::min(kCubeCells - 1, static_cast<int>((d[(k + 2) % 3] + a[k]) * scale));
-  return ((2 * k + (d[k] < 0.0 ? 1 : 0)) * kCubeCells + i) * kCubeCells + j;
+  auto cell = [&](double x) {
+    return static_cast<int>(std::max(0.0, std::min((x + a[k]) * scale, kCubeCells - 0.5)));
+  };
+  return ((2 * k + (d[k] < 0.0 ? 1 : 0)) * kCubeCells + cell(d[(k + 1) % 3])) * kCubeCells + cell(d[(k + 2) % 3]);
 }
 
 int scanSupport(const Vec3List& vertices, const Vec3& direction) {
