@@ -87,7 +87,9 @@ double minOnArc(const Vec3& p, const Vec3& q, const Vec3& axis, const Vec3& w) {
 // and likewise for B. For one of B's faces (max_B known) or edges (max_B =
 // u.x_b along its arc), and one of A's faces, that bound is a dot product in
 // the frame the feature lives in. The best exit is seeded at the face of each
-// hull that this bound favours, so that the rest can be dropped from the start.
+// hull that this bound favours, so that the rest can be dropped from the start;
+// only the edges of B's faces whose bound leaves them or their arcs a chance
+// (findActiveFacesOfB) are visited at all.
 //
 // Faces: a face not dropped by the ball bound gets the vertex that A's (or
 // B's) support table gives for its normal, z, and is climbed from there only
@@ -174,7 +176,7 @@ class GeneralSat {
 
   // The faces of B whose normal or edge arcs may still beat the best exit,
   // by the ball bounds. A face's exit is at least its bound b_f; so is its
-  // arcs' where b_f >= c = A.innerRadius(), and otherwise (see offerEdgesOfB)
+  // arcs' where b_f >= c = A.innerRadius(), and otherwise (see offerEdgeOfB)
   // at least c + (b_f - c) * secant, secant <= B.largestHalfAngleSecant().
   // So with both faces' bounds at least
   //   T = best                         if best >= c,
