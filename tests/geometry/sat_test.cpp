@@ -385,15 +385,29 @@ double bruteForceSat(const ConvexPolyhedron& a, const Isometry3& X_WA, const Con
 // whose Gauss-map arcs cross), a subset of the brute-force axes: its gap is
 // at most their largest and exact along its normal. In early-exit mode an
 // apart pair only needs some separating axis, with its gap exact.
+//
+// Besides 36-gons and boxes, two irregular hulls test the ball and chord
+// bounds where they are weakest: a cloud of 60 points off the origin (an
+// off-centre centroid, many small faces) and a thin wedge (a 10 degree edge,
+// the largest arc secant).
 TEST(Sat, GeneralPathMatchesBruteForceSat) {
   Random random(5);
+  Vec3List cloud;
+  for (int k = 0; k < 60; ++k) cloud.push_back(Vec3(0.25, -0.1, 0.05) + Vec3(0.4, 0.25, 0.15).cwiseProduct(random.inBall(1.0)));
+  const double half_angle = 5.0 * kPi / 180.0;
+  Vec3List wedge;
+  for (const double z : {-0.3, 0.3})
+    for (const Vec3& p : {Vec3(0, 0, 0), Vec3(0.5, 0.5 * std::tan(half_angle), 0), Vec3(0.5, -0.5 * std::tan(half_angle), 0)})
+      wedge.push_back(p + Vec3(-0.2, 0, z));
   const ConvexPolyhedron shapes[] = {ConvexPolyhedron::cylinder(0.3, 0.8, 36), ConvexPolyhedron::cylinder(0.45, 0.15, 36),
                                      ConvexPolyhedron::barrel(0.1, 0.14, 1.1, 36), ConvexPolyhedron::barrel(0.3, 0.4, 0.5, 36),
-                                     hullBox({0.7, 0.2, 0.4}), ConvexPolyhedron::box({0.3, 0.3, 0.3})};
+                                     hullBox({0.7, 0.2, 0.4}), ConvexPolyhedron::box({0.3, 0.3, 0.3}),
+                                     ConvexPolyhedron::hull(cloud), ConvexPolyhedron::hull(wedge)};
+  constexpr int kShapes = std::size(shapes);
   int overlapping = 0, apart = 0;
-  for (int trial = 0; trial < 240; ++trial) {
-    const ConvexPolyhedron& a = shapes[trial % 6];
-    const ConvexPolyhedron& b = shapes[(trial / 6) % 6];
+  for (int trial = 0; trial < 10 * kShapes * kShapes; ++trial) {
+    const ConvexPolyhedron& a = shapes[trial % kShapes];
+    const ConvexPolyhedron& b = shapes[(trial / kShapes) % kShapes];
     if (a.boxHalfExtents() && b.boxHalfExtents()) continue;
     const Mat3 R_A = random.rotation();
     const Mat3 R_B = trial % 5 == 0 ? Mat3(R_A * rotation(Vec3::UnitZ(), random.uniform(0, kPi))) : random.rotation();
@@ -418,8 +432,8 @@ TEST(Sat, GeneralPathMatchesBruteForceSat) {
       ++apart;
     }
   }
-  EXPECT_GT(overlapping, 40);
-  EXPECT_GT(apart, 40);
+  EXPECT_GT(overlapping, 120);
+  EXPECT_GT(apart, 120);
 }
 
 // Cylinders and barrels turned about the vertical only, with exact zeros in
