@@ -1,5 +1,6 @@
 // Pose refinement study: thesis Table 4.1 and Figures 4.6-4.7 (§4.3.1) on unpile's
-// stacked box piles.
+// stacked box piles, or with --piles=settled on physics-settled ones (as the
+// thesis' were: boxes dropped into the container and simulated to rest).
 //
 // For every N in {10, 20, 30, 40, 50} boxes, 40 piles (fixed seeds) get the thesis'
 // detection noise (sigma 0.05 m per translation component, 5 degrees per Euler
@@ -16,10 +17,12 @@
 //   build-refine/bin/refine_bench                                   # everything
 //   build-refine/bin/refine_bench --benchmark_filter='Study/(dls|slp)/'  # some rows
 //   build-refine/bin/refine_bench --benchmark_filter=Study --sigma_r_deg=0  # translation noise only
+//   build-refine/bin/refine_bench --benchmark_filter=Study --piles=settled  # on settled piles
 // --samples=K, --sigma_t=M and --sigma_r_deg=D change the study for diagnostics.
 #include <unpile/refine/perturb.hpp>
 #include <unpile/refine/refine.hpp>
 #include <unpile/scene/stacked_pile.hpp>
+#include <unpile/simulation/generate.hpp>
 
 #include <benchmark/benchmark.h>
 
@@ -54,6 +57,7 @@ struct StudySettings {
   int samples = 40;
   double sigma_translation = 0.05;  // m
   double sigma_rotation_deg = 5.0;
+  bool settled = false;  // physics-settled piles (generatePile) instead of stacked ones
 };
 StudySettings settings;
 
@@ -70,7 +74,10 @@ const std::vector<Sample>& samples(int boxes) {
   if (inserted) {
     for (int k = 0; k < settings.samples; ++k) {
       Sample s;
-      s.truth = unpile::stackedBoxPile({.boxes = boxes, .seed = static_cast<std::uint64_t>(1000 * boxes + k)});
+      const auto seed = static_cast<std::uint64_t>(1000 * boxes + k);
+      s.truth = settings.settled
+                    ? unpile::generatePile({.kind = unpile::PileKind::kBox, .objects = boxes, .seed = seed}).scene
+                    : unpile::stackedBoxPile({.boxes = boxes, .seed = seed});
       s.noisy = unpile::perturb(s.truth, {.sigma_translation = settings.sigma_translation,
                                           .sigma_rotation_deg = settings.sigma_rotation_deg,
                                           .seed = static_cast<std::uint64_t>(7919 + k)});
@@ -167,8 +174,8 @@ void registerBenchmarks() {
 
 void printTable() {
   if (rows().empty()) return;
-  std::printf("\n%d piles per N, sigma %.3g m / %.3g deg, limits 5000 nodes / depth 1000\n\n", settings.samples,
-              settings.sigma_translation, settings.sigma_rotation_deg);
+  std::printf("\n%d %s piles per N, sigma %.3g m / %.3g deg, limits 5000 nodes / depth 1000\n\n", settings.samples,
+              settings.settled ? "settled" : "stacked", settings.sigma_translation, settings.sigma_rotation_deg);
   std::printf("| method | N | success | mean time (s) | max time (s) | mean PER (%%) | mean PER, solved (%%) "
               "| piles with PER >= DLS | mean IPE (m) | mean total translation (m) | mean initial overlaps "
               "| mean nodes |\n");
@@ -193,26 +200,33 @@ void printTable() {
   std::fflush(stdout);
 }
 
-// Takes --name=value off the command line before Google Benchmark sees it.
-bool takeFlag(int& argc, char** argv, const char* name, double& value) {
+// Takes --name=value off the command line before Google Benchmark sees it;
+// the value, or null when the flag is not there.
+const char* takeFlag(int& argc, char** argv, const char* name) {
   const size_t length = std::strlen(name);
   for (int i = 1; i < argc; ++i) {
     if (std::strncmp(argv[i], name, length) != 0 || argv[i][length] != '=') continue;
-    value = std::atof(argv[i] + length + 1);
+    const char* value = argv[i] + length + 1;
     std::copy(argv + i + 1, argv + argc, argv + i);
     --argc;
-    return true;
+    return value;
   }
-  return false;
+  return nullptr;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  double sample_count = settings.samples;
-  if (takeFlag(argc, argv, "--samples", sample_count)) settings.samples = std::max(1, static_cast<int>(sample_count));
-  takeFlag(argc, argv, "--sigma_t", settings.sigma_translation);
-  takeFlag(argc, argv, "--sigma_r_deg", settings.sigma_rotation_deg);
+  if (const char* v = takeFlag(argc, argv, "--samples")) settings.samples = std::max(1, std::atoi(v));
+  if (const char* v = takeFlag(argc, argv, "--sigma_t")) settings.sigma_translation = std::atof(v);
+  if (const char* v = takeFlag(argc, argv, "--sigma_r_deg")) settings.sigma_rotation_deg = std::atof(v);
+  if (const char* v = takeFlag(argc, argv, "--piles")) {
+    if (std::strcmp(v, "settled") != 0 && std::strcmp(v, "stacked") != 0) {
+      std::fprintf(stderr, "refine_bench: --piles must be settled or stacked, not %s\n", v);
+      return 2;
+    }
+    settings.settled = std::strcmp(v, "settled") == 0;
+  }
   registerBenchmarks();
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
