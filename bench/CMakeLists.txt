@@ -6,7 +6,7 @@ target_link_libraries(sat_bench PRIVATE unpile::geometry PkgConfig::BULLET bench
 
 # Pose refinement study: thesis Table 4.1 / Figs. 4.6-4.7 on stacked or settled piles (docs/benchmarks.md).
 add_executable(refine_bench refine_bench.cpp)
-target_link_libraries(refine_bench PRIVATE unpile::refine unpile::simulation unpile::io benchmark::benchmark)
+target_link_libraries(refine_bench PRIVATE unpile::refine unpile::simulation unpile::statics unpile::io benchmark::benchmark)
 
 # Support analysis study: thesis Table 5.4 / Fig. 5.12 on stacked piles of every kind (docs/benchmarks.md).
 add_executable(analysis_bench analysis_bench.cpp)

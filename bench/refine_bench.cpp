@@ -23,6 +23,7 @@
 #include <unpile/refine/refine.hpp>
 #include <unpile/scene/stacked_pile.hpp>
 #include <unpile/simulation/generate.hpp>
+#include <unpile/statics/equilibrium.hpp>
 
 #include <benchmark/benchmark.h>
 
@@ -227,6 +228,7 @@ int main(int argc, char** argv) {
     }
     settings.settled = std::strcmp(v, "settled") == 0;
   }
+  unpile::retainLpWorkspace();  // as the CLI does
   registerBenchmarks();
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;

@@ -240,7 +240,8 @@ class GeneralSat {
     return offer(-face.normal, offset - n_B.dot(B_.vertices()[z]));
   }
 
-  // The edges of the active faces of B, each once (from its first active face).
+  // The edges of the active faces of B, each once: from the first of its
+  // faces in active_B_, which lists them in index order.
   bool offerEdgesOfB() {
     for (const int f : active_B_)
       for (const int b : B_.faceEdges()[f]) {
