@@ -47,8 +47,8 @@ constexpr double kConvergence = 1e-7;         // m, change of objective that end
 // diagonals, where the minimum translations of boxes in a container mostly lie.
 // The set is symmetric under sign flips of each coordinate, so the norm equals
 // max_d d . |t| over the 7 directions with non-negative coordinates returned
-// here; the LP applies them to a >= |t| (whose own cost drives it down to |t|),
-// 7 rows per object instead of 26 with the same optimum.
+// here; the LP applies them to p + m = |t| (t split into its positive and
+// negative parts), 7 rows per object instead of 26 with the same optimum.
 const Vec3List& normDirections() {
   static const Vec3List directions = [] {
     Vec3List d;
@@ -99,9 +99,11 @@ struct LpSolution {
 LpSolution solveLp(const Scene& scene, const std::vector<Vec3>& current, const std::vector<Separation>& pairs,
                    double reach) {
   const int n = static_cast<int>(scene.objects.size());
-  // Per movable object 7 columns: t_x, t_y, t_z, u >= the polyhedral norm of t,
-  // and a_k >= |t_k|, whose small weight breaks the norm's ties (its flat faces
-  // would otherwise let the simplex drift objects sideways at no cost).
+  // Per movable object 7 columns: t = p - m split into its positive and
+  // negative parts p_k, m_k >= 0 (their cost makes one of each pair zero, so
+  // p_k + m_k = |t_k|, whose small weight breaks the norm's ties: its flat
+  // faces would otherwise let the simplex drift objects sideways at no cost),
+  // and u >= the polyhedral norm of t.
   std::vector<int> column(n, -1);
   int columns = 0;
   for (int i = 0; i < n; ++i)
@@ -112,16 +114,20 @@ LpSolution solveLp(const Scene& scene, const std::vector<Vec3>& current, const s
   std::vector<double> col_lo(columns), col_hi(columns), objective(columns, 0.0);
   for (int i = 0; i < n; ++i) {
     if (column[i] < 0) continue;
-    for (int k = 0; k < 3; ++k) {
-      col_lo[column[i] + k] = current[i][k] - reach;
-      col_hi[column[i] + k] = current[i][k] + reach;
+    for (int k = 0; k < 3; ++k) {  // the trust region current +- reach, exactly, as bounds of the parts
+      const double lo = current[i][k] - reach, hi = current[i][k] + reach;
+      col_lo[column[i] + k] = std::max(lo, 0.0);
+      col_hi[column[i] + k] = std::max(hi, 0.0);
+      col_lo[column[i] + 3 + k] = std::max(-hi, 0.0);
+      col_hi[column[i] + 3 + k] = std::max(-lo, 0.0);
+      objective[column[i] + k] = kTieBreakWeight;
+      objective[column[i] + 3 + k] = kTieBreakWeight;
     }
-    objective[column[i] + 2] = kUpwardWeight;  // t_z; z is up in unpile's frame
-    for (int k = 3; k < 7; ++k) {
-      col_lo[column[i] + k] = 0.0;
-      col_hi[column[i] + k] = COIN_DBL_MAX;
-      objective[column[i] + k] = k == 3 ? kNormWeight : kTieBreakWeight;
-    }
+    objective[column[i] + 2] += kUpwardWeight;  // t_z; z is up in unpile's frame
+    objective[column[i] + 5] -= kUpwardWeight;
+    col_lo[column[i] + 6] = 0.0;
+    col_hi[column[i] + 6] = COIN_DBL_MAX;
+    objective[column[i] + 6] = kNormWeight;
   }
   for (int s = first_slack; s < columns; ++s) {
     col_lo[s] = 0.0;
@@ -136,21 +142,22 @@ LpSolution solveLp(const Scene& scene, const std::vector<Vec3>& current, const s
     cols.push_back(col);
     values.push_back(value);
   };
-  for (int i = 0; i < n; ++i) {  // d . a_i - u_i <= 0 for every norm direction d
+  // t_k of object i in a row: p_k - m_k.
+  auto translation = [&](int i, int k, double value) {
+    entry(column[i] + k, value);
+    entry(column[i] + 3 + k, -value);
+  };
+  for (int i = 0; i < n; ++i) {  // d . (p + m) - u <= 0 for every norm direction d
     if (column[i] < 0) continue;
     for (const Vec3& d : normDirections()) {
-      for (int k = 0; k < 3; ++k) if (d[k] != 0.0) entry(column[i] + 4 + k, d[k]);
-      entry(column[i] + 3, -1.0);
+      for (int k = 0; k < 3; ++k)
+        if (d[k] != 0.0) {
+          entry(column[i] + k, d[k]);
+          entry(column[i] + 3 + k, d[k]);
+        }
+      entry(column[i] + 6, -1.0);
       row_lo.push_back(-COIN_DBL_MAX);
       row_hi.push_back(0.0);
-    }
-    for (int k = 0; k < 3; ++k) {  // a_k - t_k >= 0 and a_k + t_k >= 0
-      for (double sign : {-1.0, 1.0}) {
-        entry(column[i] + k, sign);
-        entry(column[i] + 4 + k, 1.0);
-        row_lo.push_back(0.0);
-        row_hi.push_back(COIN_DBL_MAX);
-      }
     }
   }
   for (size_t p = 0; p < pairs.size(); ++p) {  // n . (t_a - t_b) + slack >= depth + n . (t_a - t_b)_now
@@ -160,8 +167,8 @@ LpSolution solveLp(const Scene& scene, const std::vector<Vec3>& current, const s
     const double allowed = s.depth > kOverlapTolerance ? s.depth + kClearance : std::min(s.depth, 0.0);
     const double bound = allowed + s.normal.dot(current[s.a] - current[s.b]);
     for (int k = 0; k < 3; ++k) {
-      if (column[s.a] >= 0) entry(column[s.a] + k, s.normal[k]);
-      if (column[s.b] >= 0) entry(column[s.b] + k, -s.normal[k]);
+      if (column[s.a] >= 0) translation(s.a, k, s.normal[k]);
+      if (column[s.b] >= 0) translation(s.b, k, -s.normal[k]);
     }
     entry(first_slack + static_cast<int>(p), 1.0);
     row_lo.push_back(bound);
@@ -186,8 +193,9 @@ LpSolution solveLp(const Scene& scene, const std::vector<Vec3>& current, const s
   const double* x = lp.primalColumnSolution();
   for (int i = 0; i < n; ++i)
     if (column[i] >= 0) {
-      solution.translations[i] = Vec3(x[column[i]], x[column[i] + 1], x[column[i] + 2]);
-      solution.displacement += x[column[i] + 3];
+      const double* parts = x + column[i];
+      solution.translations[i] = Vec3(parts[0] - parts[3], parts[1] - parts[4], parts[2] - parts[5]);
+      solution.displacement += parts[6];
     }
   for (int s = first_slack; s < columns; ++s) solution.slack += x[s];
   return solution;
