@@ -181,6 +181,7 @@ LpSolution solveLp(const Scene& scene, const std::vector<Vec3>& current, const s
   lp.loadProblem(matrix, col_lo.data(), col_hi.data(), objective.data(), row_lo.data(), row_hi.data());
   lp.setPrimalTolerance(1e-10);
   lp.setDualTolerance(1e-10);
+  lp.scaling(0);  // the rows are unit normals and norm directions, the bounds metres: well scaled already
   lp.dual();
 
   LpSolution solution;
