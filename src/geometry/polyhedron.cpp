@@ -141,7 +141,6 @@ ConvexPolyhedron ConvexPolyhedron::barrel(double radius, double radius_mid, doub
 
 void ConvexPolyhedron::finish() {
   std::map<std::pair<int, int>, int> edge_index;  // (a < b) -> index into edges_
-  neighbours_.assign(vertices_.size(), {});
   vertex_edges_.assign(vertices_.size(), {});
   face_edges_.assign(faces_.size(), {});
   for (int face = 0; face < static_cast<int>(faces_.size()); ++face) {
@@ -164,10 +163,13 @@ void ConvexPolyhedron::finish() {
       vertex_edges_[b].push_back(it->second);
       edges_.emplace_back(a, b);
       edge_arcs_.push_back({face, -1, Vec3::Zero(), 1.0});
-      neighbours_[a].push_back(b);
-      neighbours_[b].push_back(a);
       addDistinctAxis(edge_directions_, (vertices_[b] - vertices_[a]).normalized());
     }
+  }
+  neighbour_start_.assign(1, 0);
+  for (int v = 0; v < static_cast<int>(vertices_.size()); ++v) {
+    for (const int e : vertex_edges_[v]) neighbour_list_.push_back(edges_[e].first == v ? edges_[e].second : edges_[e].first);
+    neighbour_start_.push_back(static_cast<int>(neighbour_list_.size()));
   }
   // Volume and centroid from a fan of tetrahedra about an interior point.
   Vec3 origin = Vec3::Zero();
@@ -250,7 +252,7 @@ int ConvexPolyhedron::support(const Vec3& direction, int hint) const {
   for (;;) {
     int next = current;
     double next_value = value;
-    for (const int k : neighbours_[current]) {
+    for (const int k : neighbours(current)) {
       const double v = direction.dot(vertices_[k]);
       next = v > next_value ? k : next;
       next_value = std::max(v, next_value);

@@ -287,7 +287,7 @@ class GeneralSat {
     // against tolerance-sized cycles on nearly degenerate hulls.
     for (int steps = 0, n = static_cast<int>(V.size()); steps < n; ++steps) {
       bool moved = false;
-      for (const int k : A_.neighbours()[y])
+      for (const int k : A_.neighbours(y))
         if (m.dot(V[k]) <= limit && lower(k, y)) {
           y = k;
           moved = true;

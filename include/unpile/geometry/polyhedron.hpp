@@ -9,6 +9,7 @@
 #include <array>
 #include <limits>
 #include <optional>
+#include <span>
 #include <utility>
 #include <vector>
 
@@ -59,7 +60,10 @@ class ConvexPolyhedron {
   const Vec3List& vertices() const { return vertices_; }
   const std::vector<Face>& faces() const { return faces_; }
   const std::vector<std::pair<int, int>>& edges() const { return edges_; }
-  const std::vector<std::vector<int>>& neighbours() const { return neighbours_; }
+  // The vertices joined to vertex v by an edge, in the order of vertexEdges()[v].
+  std::span<const int> neighbours(int v) const {
+    return {neighbour_list_.data() + neighbour_start_[v], neighbour_list_.data() + neighbour_start_[v + 1]};
+  }
   // The Gauss-map arc of each edge, in the order of edges().
   const std::vector<EdgeArc>& edgeArcs() const { return edge_arcs_; }
   // Per vertex, the indices into edges() of its edges.
@@ -101,7 +105,9 @@ class ConvexPolyhedron {
   Vec3List vertices_;
   std::vector<Face> faces_;
   std::vector<std::pair<int, int>> edges_;
-  std::vector<std::vector<int>> neighbours_;
+  // All vertices' neighbours in one array, vertex v's from neighbour_start_[v]
+  // to neighbour_start_[v + 1]: a climb step reads one contiguous run.
+  std::vector<int> neighbour_start_, neighbour_list_;
   std::vector<EdgeArc> edge_arcs_;
   std::vector<std::vector<int>> vertex_edges_;
   std::vector<std::vector<int>> face_edges_;
