@@ -112,7 +112,6 @@ class GeneralSat {
         centroid_B_(R_AB * B.centroid() + p_AB), centroid_A_in_B_(R_BA_ * (A.centroid() - p_AB)) {}
 
   Penetration run(const Mat3& R_WA) {
-    findCentroidSupports();
     if (early_ && separatedAlongCentroids()) return {best_, R_WA * normal_A_};
     // Each returns false at a separating axis in early-exit mode.
     if (!seedBest()) return {best_, R_WA * normal_A_};
@@ -127,21 +126,15 @@ class GeneralSat {
     Vec3 m1, m2, axis, x_b;
   };
 
-  // A's support towards B's centroid and B's towards A's.
-  void findCentroidSupports() {
-    centre_axis_ = (centroid_B_ - A_.centroid()).normalized();  // A's centroid towards B's
-    if (!centre_axis_.allFinite()) centre_axis_ = Vec3::UnitZ();
-    start_A_ = A_.support(centre_axis_);
-    start_B_ = B_.support(-(R_BA_ * centre_axis_));
-  }
-
   // Apart hulls are usually apart along the line of centroids: one pair of supports.
   bool separatedAlongCentroids() {
-    const double max_A = centre_axis_.dot(A_.vertices()[start_A_]);
-    const double min_B = centre_axis_.dot(R_AB_ * B_.vertices()[start_B_] + p_AB_);
+    const Vec3 axis = (centroid_B_ - A_.centroid()).normalized();  // A's centroid towards B's
+    if (!axis.allFinite()) return false;  // one centroid: the hulls overlap
+    const double max_A = axis.dot(A_.vertices()[A_.support(axis)]);
+    const double min_B = axis.dot(R_AB_ * B_.vertices()[B_.support(-(R_BA_ * axis))] + p_AB_);
     if (max_A - min_B >= 0.0) return false;
     best_ = max_A - min_B;  // not a facet normal: only ever the answer as a separating axis
-    normal_A_ = -centre_axis_;
+    normal_A_ = -axis;
     return true;
   }
 
@@ -189,7 +182,7 @@ class GeneralSat {
     int count = 0;
     for (int f = 0; f < static_cast<int>(B_.faces().size()); ++f) {
       active_B_[count] = f;
-      count += bound_B_[f] < active_threshold_ ? 1 : 0;
+      count += isActive(f) ? 1 : 0;
     }
     active_B_.resize(count);
   }
@@ -408,8 +401,6 @@ class GeneralSat {
   Vec3 p_AB_;
   bool early_;
   Vec3 centroid_B_, centroid_A_in_B_;  // each in the other's frame
-  Vec3 centre_axis_;
-  int start_A_ = 0, start_B_ = 0;
   double active_threshold_ = kInfinity;
   double best_ = kInfinity;
   Vec3 normal_A_ = Vec3::UnitZ();
