@@ -8,9 +8,10 @@ target_link_libraries(sat_bench PRIVATE unpile::geometry PkgConfig::BULLET bench
 add_executable(refine_bench refine_bench.cpp)
 target_link_libraries(refine_bench PRIVATE unpile::refine unpile::simulation unpile::statics unpile::io benchmark::benchmark)
 
-# Support analysis study: thesis Table 5.4 / Fig. 5.12 on stacked piles of every kind (docs/benchmarks.md).
-add_executable(analysis_bench analysis_bench.cpp)
-target_link_libraries(analysis_bench PRIVATE unpile::decision unpile::io benchmark::benchmark)
+# Support analysis study: thesis Table 5.4 / Fig. 5.12 on stacked and physics-settled piles of every kind,
+# with the oracle in the same run (docs/benchmarks.md).
+add_executable(analysis_bench analysis_bench.cpp settled_piles.cpp)
+target_link_libraries(analysis_bench PRIVATE unpile::decision unpile::io unpile::simulation benchmark::benchmark)
 
 # Simulation: generating and settling piles; oracle time per removal next to analyze's (docs/benchmarks.md).
 add_executable(simulation_bench simulation_bench.cpp)

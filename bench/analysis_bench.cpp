@@ -15,6 +15,12 @@
 //   Analysis/<pile>/<N>/cascade         analyzeScene, every removal, cascade (the default)
 //   Analysis/<pile>/<N>/cascade_1thread the same on one thread
 //   Analysis/<pile>/<N>/local           analyzeScene, thesis Alg. 5.2 + transitive closure
+//   Settled/<kind>/<N>/<mode>           a physics-settled pile (`unpile generate --kind K
+//                                       --objects N --seed 3`), one thread, CPU time:
+//                                       local, cascade (the default), plain (cascade with
+//                                       every component solved whole: the reference the
+//                                       regional certificates must agree with) and oracle
+//                                       (every removal simulated in Bullet)
 // The analysis entries include contact extraction; the thesis' SET column is the
 // static analysis alone (analysis minus contacts). Times are wall-clock; the CPU
 // column is the whole process's. Counters: CON contacts, SGL single-point
@@ -25,13 +31,22 @@
 //   build-perf/bin/analysis_bench                                   # everything
 //   build-perf/bin/analysis_bench --benchmark_filter='/100/'        # N = 100 only
 //   build-perf/bin/analysis_bench --dump=FILE                       # write every pile's analysis, no timing
+//   build-perf/bin/analysis_bench --benchmark_filter=Settled         # settled piles only; options:
+//       --settled-piles=DIR  cache of settled piles (default settled-piles; settling runs once)
+//       --plain-up-to=N      run the plain cascade up to N objects (default 50; it is slow)
+//       --oracle-up-to=N     run the oracle up to N objects (default 100)
+#include "settled_piles.hpp"
+
 #include <unpile/decision/decision.hpp>
 #include <unpile/scene/stacked_pile.hpp>
+#include <unpile/simulation/oracle.hpp>
 
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <map>
 #include <numbers>
 #include <random>
@@ -166,6 +181,143 @@ void BM_Analysis(benchmark::State& state, int type, int n, std::string mode) {
   if (mode == "cascade" || !counts().count({type, n})) counts()[{type, n}] = c;
 }
 
+// ------------------------------------------------------------------ settled piles
+
+struct SettledConfig {
+  std::string folder = "settled-piles";
+  int plain_up_to = 50, oracle_up_to = 100;
+};
+SettledConfig& settledConfig() {
+  static SettledConfig config;
+  return config;
+}
+
+struct SettledPile {
+  const char* name;
+  PileKind kind;
+  int n;
+  unpile::Interval box_side{0.20, 0.55};
+};
+std::vector<SettledPile> settledPiles() {
+  std::vector<SettledPile> piles;
+  for (auto [name, kind] : {std::pair{"box", PileKind::kBox}, std::pair{"cylinder", PileKind::kCylinder},
+                            std::pair{"barrel", PileKind::kBarrel}, std::pair{"mix", PileKind::kMix}})
+    for (int n : {10, 25, 50, 75, 100}) piles.push_back({name, kind, n});
+  piles.push_back({"small_box", PileKind::kBox, 1000, {0.10, 0.20}});
+  return piles;
+}
+
+const unpile::Scene& settled(const SettledPile& p) {
+  static std::map<std::string, unpile::SceneDocument> cache;
+  const std::string key = std::string(p.name) + std::to_string(p.n);
+  auto it = cache.find(key);
+  if (it == cache.end()) {
+    unpile::GenerateOptions o;
+    o.kind = p.kind;
+    o.objects = p.n;
+    o.seed = 3;
+    o.box_side = p.box_side;
+    it = cache.emplace(key, unpile::bench::settledPile(o, settledConfig().folder)).first;
+  }
+  return it->second.scene;
+}
+
+struct SettledRow {
+  int objects = 0, contacts = 0, supp = 0;
+  bool equilibrium = true, side_friction = false;
+  std::map<std::string, double> cpu;  // s, by mode
+  std::map<std::string, unpile::LpCounts> lps;
+  std::map<std::string, std::vector<std::vector<int>>> supports;
+};
+std::map<std::pair<std::string, int>, SettledRow>& settledRows() {
+  static std::map<std::pair<std::string, int>, SettledRow> rows;
+  return rows;
+}
+
+double threadCpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+void BM_Settled(benchmark::State& state, SettledPile p, std::string mode) {
+  const unpile::Scene& scene = settled(p);
+  SettledRow& row = settledRows()[{p.name, p.n}];
+  for (auto _ : state) {
+    const double start = threadCpuSeconds();
+    if (mode == "oracle") {
+      unpile::OracleOptions o;
+      o.threads = 1;
+      const unpile::OracleResult r = unpile::runOracle(scene, o);
+      benchmark::DoNotOptimize(r.removals.data());
+    } else {
+      unpile::AnalysisOptions o;
+      o.support.threads = 1;
+      o.support.analysis = mode == "local" ? unpile::SupportAnalysis::kLocal : unpile::SupportAnalysis::kCascade;
+      o.support.statics.regional_certificates = mode != "plain";
+      const unpile::SceneAnalysis a = unpile::analyzeScene(scene, o);
+      row.objects = scene.movableCount();
+      row.contacts = static_cast<int>(a.contacts.size());
+      row.lps[mode] = a.support.lps;
+      row.supports[mode] = a.support.supports;
+      if (mode == "cascade") {
+        row.supp = static_cast<int>(a.support.support.size());
+        row.equilibrium = a.support.equilibrium;
+        row.side_friction = a.support.side_friction;
+      }
+      state.counters["LPs"] = static_cast<double>(a.support.lps.plain + a.support.lps.regional + a.support.lps.residual);
+    }
+    const double seconds = threadCpuSeconds() - start;
+    row.cpu[mode] = seconds;
+    state.SetIterationTime(seconds);
+  }
+}
+
+void registerSettled() {
+  for (const SettledPile& p : settledPiles())
+    for (const char* mode : {"local", "cascade", "plain", "oracle"}) {
+      if (std::string(mode) == "plain" && p.n > settledConfig().plain_up_to) continue;
+      if (std::string(mode) == "oracle" && p.n > settledConfig().oracle_up_to) continue;
+      const std::string name = std::string("Settled/") + p.name + "/" + std::to_string(p.n) + "/" + mode;
+      benchmark::RegisterBenchmark(name.c_str(), BM_Settled, p, std::string(mode))
+          ->Unit(benchmark::kMillisecond)
+          ->UseManualTime()
+          ->Iterations(1);
+    }
+}
+
+void printSettledTable() {
+  if (settledRows().empty()) return;
+  auto ms = [](const SettledRow& r, const char* mode) -> std::string {
+    const auto it = r.cpu.find(mode);
+    if (it == r.cpu.end()) return "-";
+    char text[32];
+    std::snprintf(text, sizeof text, "%.1f", 1e3 * it->second);
+    return text;
+  };
+  std::printf("\n| settled pile | N | contacts | stands | model | SUPP | local (ms) | cascade (ms) | LPs: whole / regional "
+              "/ residual | columns per LP | plain (ms) | same as plain | oracle (ms) | oracle / cascade |\n");
+  std::printf("|---|---:|---:|:---:|---|---:|---:|---:|---|---:|---:|:---:|---:|---:|\n");
+  for (const auto& [key, r] : settledRows()) {
+    const auto lp = r.lps.count("cascade") ? r.lps.at("cascade") : unpile::LpCounts{};
+    const long count = lp.plain + lp.regional + lp.residual;
+    std::string same = "-", ratio = "-";
+    if (r.supports.count("plain") && r.supports.count("cascade"))
+      same = r.supports.at("plain") == r.supports.at("cascade") ? "yes" : "**no**";
+    if (r.cpu.count("oracle") && r.cpu.count("cascade")) {
+      char text[32];
+      std::snprintf(text, sizeof text, "%.0f", r.cpu.at("oracle") / r.cpu.at("cascade"));
+      ratio = text;
+    }
+    std::printf("| %s | %d | %d | %s | %s | %d | %s | %s | %ld / %ld / %ld | %.0f | %s | %s | %s | %s |\n",
+                key.first.c_str(), r.objects, r.contacts, r.equilibrium ? "yes" : "no",
+                r.side_friction ? "side friction" : "thesis", r.supp, ms(r, "local").c_str(), ms(r, "cascade").c_str(),
+                lp.plain, lp.regional, lp.residual, count ? static_cast<double>(lp.columns) / count : 0.0,
+                ms(r, "plain").c_str(), same.c_str(), ms(r, "oracle").c_str(), ratio.c_str());
+  }
+  std::fflush(stdout);
+}
+
 // Records each run's real time per iteration for the closing table.
 class TableReporter : public benchmark::ConsoleReporter {
  public:
@@ -287,14 +439,24 @@ int dump(const char* path) {
 
 int main(int argc, char** argv) {
   unpile::retainLpWorkspace();  // as the CLI does
-  for (int i = 1; i < argc; ++i)
+  std::vector<char*> rest;  // our own options out, Google Benchmark's left
+  for (int i = 0; i < argc; ++i) {
     if (std::strncmp(argv[i], "--dump=", 7) == 0) return dump(argv[i] + 7);
+    if (std::strncmp(argv[i], "--settled-piles=", 16) == 0) settledConfig().folder = argv[i] + 16;
+    else if (std::strncmp(argv[i], "--plain-up-to=", 14) == 0) settledConfig().plain_up_to = std::atoi(argv[i] + 14);
+    else if (std::strncmp(argv[i], "--oracle-up-to=", 15) == 0) settledConfig().oracle_up_to = std::atoi(argv[i] + 15);
+    else rest.push_back(argv[i]);
+  }
+  argc = static_cast<int>(rest.size());
+  argv = rest.data();
   registerBenchmarks();
+  registerSettled();
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   TableReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
   benchmark::Shutdown();
   printTable();
+  printSettledTable();
   return 0;
 }

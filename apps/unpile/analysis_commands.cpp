@@ -1,4 +1,5 @@
 // analyze, plan and run: support analysis and decision (thesis §5.2, §5.4).
+#include "analysis_options.hpp"
 #include "commands.hpp"
 #include "reports.hpp"
 
@@ -10,39 +11,6 @@
 #include <memory>
 
 namespace unpile::cli {
-namespace {
-
-struct AnalysisFlags {
-  std::string analysis = "cascade";
-  AnalysisOptions options;
-};
-
-void addAnalysisOptions(CLI::App& app, AnalysisFlags& flags) {
-  app.add_option("--analysis", flags.analysis, "cascade (default: removals cascade, joint equilibrium) or local "
-                                               "(thesis Alg. 5.2 with transitive closure)")
-      ->check(CLI::IsMember({"cascade", "local"}));
-  app.add_option("--contact-tolerance", flags.options.contacts.tolerance,
-                 "gap or penetration within which objects touch, m (default 0.005)")
-      ->check(CLI::PositiveNumber);
-  app.add_option("--vertical-tolerance-deg", flags.options.support.statics.vertical_plane_tolerance_deg,
-                 "separating planes this close to vertical give no ACT relation (default 1)")
-      ->check(CLI::Range(0.0, 45.0));
-  app.add_option("--friction-edges", flags.options.support.statics.friction_cone_edges,
-                 "edges of the inscribed friction pyramid (default 8)")
-      ->check(CLI::Range(3, 64));
-  app.add_flag("--side-friction", flags.options.support.statics.side_friction,
-               "allow friction across vertical contacts (off: thesis §5.2.3, only normal forces there)");
-  app.add_option("--threads", flags.options.support.threads, "removals analysed in parallel (default: all cores)")
-      ->check(CLI::NonNegativeNumber);
-}
-
-AnalysisOptions resolved(const AnalysisFlags& flags) {
-  AnalysisOptions o = flags.options;
-  o.support.analysis = flags.analysis == "local" ? SupportAnalysis::kLocal : SupportAnalysis::kCascade;
-  return o;
-}
-
-}  // namespace
 
 Action addAnalyze(CLI::App& app) {
   auto scene = std::make_shared<std::string>();

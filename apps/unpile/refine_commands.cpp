@@ -55,8 +55,10 @@ Action addRefine(CLI::App& app) {
   app.add_option("--max-nodes", options->max_nodes, "visited-node budget of astar and dls")->check(CLI::PositiveNumber);
   app.add_option("--max-depth", options->max_depth, "depth limit of dls")->check(CLI::PositiveNumber);
   app.add_option("--max-iterations", options->max_iterations, "LP budget of slp")->check(CLI::PositiveNumber);
-  app.add_flag("--settle", options->settle,
-               "afterwards lower every movable object straight down until it rests on something");
+  options->settle = true;  // a detected pile is analysed as `run` does: floating objects lowered
+  app.add_flag("--settle,!--no-settle", options->settle,
+               "afterwards lower every movable object straight down until it rests on something (default; "
+               "--no-settle: only remove the overlaps)");
   app.add_flag("--summary", *summary,
                "print a short human-readable summary on stdout (the scene then goes only to --out)");
   return [=] {

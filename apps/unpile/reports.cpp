@@ -1,7 +1,9 @@
 #include "reports.hpp"
 
 #include <cstdio>
+#include <algorithm>
 #include <map>
+#include <set>
 #include <sstream>
 
 namespace unpile::cli {
@@ -25,6 +27,19 @@ std::string format(const char* fmt, auto... args) {
   char buffer[512];
   std::snprintf(buffer, sizeof buffer, fmt, args...);
   return buffer;
+}
+
+// Why an object's removal answer is not evidence (SupportReport::undetermined).
+std::string undeterminedReason(const Scene& scene, const SceneAnalysis& a, int object) {
+  const std::vector<int>& unstable = a.support.unstable;
+  auto isUnstable = [&](int i) { return std::binary_search(unstable.begin(), unstable.end(), i); };
+  if (isUnstable(object)) return "cannot stand as given";
+  std::set<int> touched;
+  for (const Contact& c : a.contacts) {
+    if (c.a == object && isUnstable(c.b)) touched.insert(c.b);
+    if (c.b == object && isUnstable(c.a)) touched.insert(c.a);
+  }
+  return "touches " + idList(scene, {touched.begin(), touched.end()}) + ", which cannot stand as given";
 }
 
 }  // namespace
@@ -64,13 +79,20 @@ nlohmann::json analysisJson(const SceneDocument& doc, const SceneAnalysis& a) {
                        {"supported", scene.objects[s.supported].id},
                        {"direct", s.direct}});
   nlohmann::json objects = nlohmann::json::array();
-  for (const ObjectDecision& o : a.decision.objects)
-    objects.push_back({{"id", scene.objects[o.object].id},
-                       {"supports", idsJson(scene, o.supports)},
-                       {"cost", o.cost},
-                       {"safe", o.safe()}});
+  for (const ObjectDecision& o : a.decision.objects) {
+    nlohmann::json object = {{"id", scene.objects[o.object].id},
+                             {"supports", idsJson(scene, o.supports)},
+                             {"cost", o.cost},
+                             {"safe", o.safe()},
+                             {"determined", o.determined}};
+    if (!o.determined) object["undetermined_because"] = undeterminedReason(scene, a, o.object);
+    objects.push_back(object);
+  }
   return {{"equilibrium", a.support.equilibrium},
+          {"friction_model", a.support.side_friction ? "side_friction" : "thesis"},
+          {"friction_model_automatic", a.support.side_friction_automatic},
           {"unstable", idsJson(scene, a.support.unstable)},
+          {"undetermined", idsJson(scene, a.support.undetermined)},
           {"contacts", contacts},
           {"act", act},
           {"support", support},
@@ -86,18 +108,25 @@ nlohmann::json planJson(const SceneDocument& doc, const Plan& plan) {
     if (!s.moved.empty()) step["moved"] = idsJson(doc.scene, s.moved);
     steps.push_back(step);
   }
-  nlohmann::json out = {{"steps", steps}, {"complete", plan.complete}};
+  nlohmann::json out = {{"steps", steps}, {"complete", plan.complete}, {"outcome", toString(plan.outcome)}};
   if (!plan.note.empty()) out["note"] = plan.note;
   return out;
 }
 
 std::string costTable(const SceneDocument& doc, const SceneAnalysis& a) {
   std::map<int, std::vector<int>> by_cost;
-  for (const ObjectDecision& o : a.decision.objects) by_cost[o.cost].push_back(o.object);
+  for (const ObjectDecision& o : a.decision.objects)
+    if (o.determined) by_cost[o.cost].push_back(o.object);
   std::ostringstream out;
   out << "cost  objects\n";
   for (const auto& [cost, objects] : by_cost) out << format("%4d  ", cost) << idList(doc.scene, objects) << "\n";
-  if (!a.support.equilibrium) out << "not at rest as given: " << idList(doc.scene, a.support.unstable) << "\n";
+  if (!a.support.equilibrium) {
+    out << "not at rest as given: " << idList(doc.scene, a.support.unstable) << "\n";
+    out << "undetermined (not at rest, or touching what is not): " << idList(doc.scene, a.support.undetermined)
+        << "\n";
+  }
+  if (a.support.side_friction_automatic)
+    out << "friction across vertical contacts was allowed: the pile cannot stand as given without it\n";
   return out.str();
 }
 
@@ -120,8 +149,15 @@ std::string runSummary(const SceneDocument& doc, const RefineResult& refined, co
               static_cast<int>(a.contacts.size()), types[ContactType::kFaceFace], types[ContactType::kEdgeFace],
               types[ContactType::kVertexFace], types[ContactType::kEdgeEdge], static_cast<int>(a.support.act.size()),
               static_cast<int>(a.support.support.size()));
-  if (!a.support.equilibrium) s += "pile cannot be at rest as given: " + idList(consistent, a.support.unstable) + "\n";
-  s += "safest to remove first: " + idList(consistent, a.decision.safest) + "\n";
+  if (a.support.side_friction_automatic)
+    s += "friction across vertical contacts allowed: the pile cannot stand as given without it\n";
+  if (!a.support.equilibrium) {
+    s += "pile cannot be at rest as given: " + idList(consistent, a.support.unstable) + "\n";
+    s += "undetermined (not at rest, or touching what is not): " + idList(consistent, a.support.undetermined) + "\n";
+  }
+  s += "safest to remove first: " +
+       (a.decision.safest.empty() ? std::string("none can be shown safe") : idList(consistent, a.decision.safest)) +
+       "\n";
   s += format("unloading plan (%d steps%s):", static_cast<int>(plan.steps.size()), plan.complete ? "" : ", incomplete");
   for (const PlanStep& step : plan.steps) {
     s += " " + consistent.objects[step.object].id;

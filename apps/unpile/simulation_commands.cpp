@@ -1,5 +1,6 @@
 // generate, oracle and agree: physics-settled piles, removal ground truth by
 // simulation, and the agreement of the analysis with it (thesis §4.3.1, §5.5).
+#include "analysis_options.hpp"
 #include "commands.hpp"
 
 #include <unpile/core/error.hpp>
@@ -130,21 +131,6 @@ OracleOptions resolved(const OracleFlags& f) {
   o.early_exit = !f.full_duration;
   o.physics.contact_normal = contactNormalFromString(f.contact_normal);
   return o;
-}
-
-// Analysis settings of agree (the same flags as analyze).
-void addAnalysisOptions(CLI::App& app, AnalysisOptions& o) {
-  app.add_option("--contact-tolerance", o.contacts.tolerance,
-                 "gap or penetration within which objects touch, m (default 0.005)")
-      ->check(CLI::PositiveNumber);
-  app.add_option("--vertical-tolerance-deg", o.support.statics.vertical_plane_tolerance_deg,
-                 "separating planes this close to vertical give no ACT relation (default 1)")
-      ->check(CLI::Range(0.0, 45.0));
-  app.add_option("--friction-edges", o.support.statics.friction_cone_edges,
-                 "edges of the inscribed friction pyramid (default 8)")
-      ->check(CLI::Range(3, 64));
-  app.add_flag("--side-friction", o.support.statics.side_friction,
-               "allow friction across vertical contacts in the analysis");
 }
 
 std::string generationKind(const SceneDocument& doc) {
@@ -368,19 +354,19 @@ Action addOracle(CLI::App& app) {
   auto flags = std::make_shared<OracleFlags>();
   auto agree = std::make_shared<bool>(false);
   auto format = std::make_shared<std::string>("json");
-  auto analysis = std::make_shared<AnalysisOptions>();
+  auto analysis = std::make_shared<AnalysisFlags>();
   app.add_option("scene", *scene, "settled scene file, or - for stdin")->required();
   app.add_option("--out", *out, "write the report here instead of stdout");
   app.add_flag("--agree", *agree, "also run analyze (local and cascade) and report the agreement, as `unpile agree`");
   app.add_option("--format", *format, "with --agree: json (default) or table")->check(CLI::IsMember({"json", "table"}));
   addOracleOptions(app, *flags);
-  addAnalysisOptions(app, *analysis);
+  addAnalysisOptions(app, *analysis, false);
   return [=] {
     OracleOptions o = resolved(*flags);
     ProgressBar bar(flags->progress, "removals");
     o.progress = [&](int done, int total) { bar.update(done, total); };
     if (*agree) {
-      const std::vector<PileAgreement> piles = {agreeOne(*scene, *analysis, o)};
+      const std::vector<PileAgreement> piles = {agreeOne(*scene, resolved(*analysis), o)};
       bar.finish();
       if (*format == "table") writeText(agreementTable(piles), *out);
       else writeJson(agreementJson(piles), *out);
@@ -401,7 +387,7 @@ Action addAgree(CLI::App& app) {
   auto merge = std::make_shared<bool>(false);
   auto listed = std::make_shared<int>(200);
   auto flags = std::make_shared<OracleFlags>();
-  auto analysis = std::make_shared<AnalysisOptions>();
+  auto analysis = std::make_shared<AnalysisFlags>();
   app.add_option("scenes", *inputs, "settled scene files, or a dataset's index.json")->required();
   app.add_option("--out", *out, "write the report here instead of stdout");
   app.add_option("--format", *format, "json (default) or table (confusion matrices and disagreements)")
@@ -410,7 +396,7 @@ Action addAgree(CLI::App& app) {
   app.add_option("--max-listed", *listed, "table: disagreements listed per analysis (default 200)")
       ->check(CLI::NonNegativeNumber);
   addOracleOptions(app, *flags);
-  addAnalysisOptions(app, *analysis);
+  addAnalysisOptions(app, *analysis, false);
   return [=] {
     std::vector<PileAgreement> piles;
     if (*merge) {
@@ -431,7 +417,7 @@ Action addAgree(CLI::App& app) {
       ProgressBar bar(flags->progress, "piles");
       for (size_t k = 0; k < scenes.size(); ++k) {
         bar.update(static_cast<long>(k), static_cast<long>(scenes.size()), scenes[k]);
-        piles.push_back(agreeOne(scenes[k], *analysis, o));
+        piles.push_back(agreeOne(scenes[k], resolved(*analysis), o));
       }
       bar.update(static_cast<long>(scenes.size()), static_cast<long>(scenes.size()));
       bar.finish();

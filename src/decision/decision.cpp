@@ -10,12 +10,13 @@ Decision decide(const Scene& scene, const SupportReport& report) {
   int least = INT_MAX;
   for (int i = 0; i < static_cast<int>(scene.objects.size()); ++i) {
     if (scene.objects[i].is_static) continue;
-    ObjectDecision o{i, report.supports[i], static_cast<int>(report.supports[i].size())};
-    least = std::min(least, o.cost);
+    const bool determined = !std::binary_search(report.undetermined.begin(), report.undetermined.end(), i);
+    ObjectDecision o{i, report.supports[i], static_cast<int>(report.supports[i].size()), determined};
+    if (determined) least = std::min(least, o.cost);
     d.objects.push_back(std::move(o));
   }
   for (const ObjectDecision& o : d.objects)
-    if (o.cost == least) d.safest.push_back(o.object);
+    if (o.determined && o.cost == least) d.safest.push_back(o.object);
   return d;
 }
 

@@ -1,7 +1,7 @@
 #include <unpile/decision/decision.hpp>
 
 #include <algorithm>
-#include <numeric>
+#include <string>
 
 namespace unpile {
 namespace {
@@ -27,11 +27,27 @@ int highest(const Scene& scene, const std::vector<int>& candidates) {
   });
 }
 
+std::string idList(const Scene& scene, const std::vector<int>& objects) {
+  std::string s;
+  for (int i : objects) s += (s.empty() ? "" : " ") + scene.objects[i].id;
+  return s;
+}
+
 }  // namespace
+
+std::string toString(PlanOutcome outcome) {
+  switch (outcome) {
+    case PlanOutcome::kComplete: return "complete";
+    case PlanOutcome::kNoSafeRemoval: return "no_safe_removal";
+    case PlanOutcome::kCannotStand: return "cannot_stand";
+  }
+  return "?";
+}
 
 Plan planUnloading(const Scene& scene, const AnalysisOptions& options) {
   Plan plan;
   std::vector<char> removed(scene.objects.size(), 0);
+  StaticsOptions statics = options.support.statics;  // the model of the last analysis
   int in_hand = -1;  // held in place by the second arm (original index), until it can be taken
   while (true) {
     std::vector<int> original;
@@ -50,7 +66,7 @@ Plan planUnloading(const Scene& scene, const AnalysisOptions& options) {
       // Take the held object as soon as that moves nothing; until then, remove
       // whatever is safe while it stays held.
       const std::vector<Contact> contacts = findContacts(rest, options.contacts);
-      const EquilibriumSolver solver(rest, contacts, options.support.statics);
+      const EquilibriumSolver solver(rest, contacts, statics);
       const int held = local(in_hand);
       std::vector<int> free_while_held;
       if (fallingAfterRemoval(solver, rest, {held}).empty()) {
@@ -68,6 +84,7 @@ Plan planUnloading(const Scene& scene, const AnalysisOptions& options) {
           plan.note = "nothing more can be taken while " + scene.objects[in_hand].id +
                       " is held, and releasing it moves " + std::to_string(step.moved.size()) +
                       " objects; the plan stops here";
+          plan.outcome = PlanOutcome::kNoSafeRemoval;
           return plan;
         }
         const int pick = highest(rest, free_while_held);
@@ -78,14 +95,22 @@ Plan planUnloading(const Scene& scene, const AnalysisOptions& options) {
     } else {
       const SceneAnalysis analysis = analyzeScene(rest, options);
       const Decision& decision = analysis.decision;
+      statics.side_friction = analysis.support.side_friction;
+      if (decision.safest.empty()) {
+        plan.outcome = PlanOutcome::kCannotStand;
+        plan.note = "what is left cannot stand as given (" + idList(rest, analysis.support.unstable) +
+                    " cannot); no removal can be shown safe, the plan stops here";
+        return plan;
+      }
       if (analysis.support.supports[decision.safest.front()].empty()) {
         step.object = original[highest(rest, decision.safest)];
       } else {
         // Nothing is free: find a removal that is safe while a second arm holds
         // one of the objects it supports.
-        const EquilibriumSolver solver(rest, analysis.contacts, options.support.statics);
-        std::vector<int> order(decision.objects.size());
-        std::iota(order.begin(), order.end(), 0);
+        const EquilibriumSolver solver(rest, analysis.contacts, statics);
+        std::vector<int> order;  // the determined objects, cheapest first
+        for (int k = 0; k < static_cast<int>(decision.objects.size()); ++k)
+          if (decision.objects[k].determined) order.push_back(k);
         std::stable_sort(order.begin(), order.end(),
                          [&](int a, int b) { return decision.objects[a].cost < decision.objects[b].cost; });
         for (int k : order) {
@@ -107,6 +132,7 @@ Plan planUnloading(const Scene& scene, const AnalysisOptions& options) {
           plan.steps.push_back(step);
           plan.note = "no removal is safe, even with one object held: removing " + scene.objects[step.object].id +
                       " moves " + std::to_string(step.moved.size()) + " objects; the plan stops here";
+          plan.outcome = PlanOutcome::kNoSafeRemoval;
           return plan;
         }
       }

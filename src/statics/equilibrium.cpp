@@ -7,6 +7,7 @@
 #endif
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <memory>
 #include <mutex>
@@ -68,6 +69,7 @@ std::vector<Act> actRelations(const std::vector<Contact>& contacts, const Static
 struct EquilibriumSolver::Lp {
   std::vector<int> rows, cols;
   std::vector<double> values, col_lo, col_hi, objective;
+  std::vector<double> rhs;  // per balance row: minus the constant wrench on the body (usually 0)
   int row_count = 0;
   int first_residual = -1;
   std::vector<int> free;
@@ -88,8 +90,22 @@ struct EquilibriumSolver::Lp {
   void load(ClpSimplex& lp) const {
     CoinPackedMatrix matrix(true, rows.data(), cols.data(), values.data(), static_cast<CoinBigIndex>(values.size()));
     matrix.setDimensions(row_count, static_cast<int>(col_lo.size()));  // trailing rows may be empty
-    std::vector<double> zero(row_count, 0.0);
-    lp.loadProblem(matrix, col_lo.data(), col_hi.data(), objective.data(), zero.data(), zero.data());
+    lp.loadProblem(matrix, col_lo.data(), col_hi.data(), objective.data(), rhs.data(), rhs.data());
+  }
+  // With residuals: the total residual of a solution, and the bodies that need one.
+  double residual(const std::vector<double>& x) const {
+    double total = 0.0;
+    for (size_t j = first_residual; j < x.size(); ++j) total += x[j];
+    return total;
+  }
+  std::vector<int> failing(const std::vector<double>& x) const {
+    std::vector<int> bodies;
+    for (size_t i = 0; i < free.size(); ++i) {
+      double residual = 0.0;
+      for (int r = 0; r < 12; ++r) residual += x[first_residual + 12 * i + r];
+      if (residual > kResidualThreshold) bodies.push_back(free[i]);
+    }
+    return bodies;
   }
   // Returns the CLP status (0 optimal, 1 infeasible) and fills `solution`.
   int solve(std::vector<double>* solution) const {
@@ -108,13 +124,15 @@ struct EquilibriumSolver::Memo {
   std::mutex mutex;
   std::unordered_map<std::vector<int>, bool, KeyHash> answers;                // componentCanStand
   std::unordered_map<std::vector<int>, std::vector<int>, KeyHash> failures;  // leastResidualFailures
-  // The LP of every movable body with every contact, solved once: large components
-  // start from its basis (see componentCanStand).
-  std::once_flag base_once;
-  std::unique_ptr<ClpSimplex> base;
-  std::vector<int> base_row;      // per object: its first balance row in `base`, -1 for static objects
-  std::vector<int> base_column;   // per contact: its first force column in `base`
-  std::mutex base_mutex;          // copies of `base` are taken one at a time
+  std::atomic<long> plain{0}, regional{0}, residual{0}, columns{0};
+};
+
+// A solution of the LP of every free body (setReference): the wrench each contact
+// puts on its two objects, about their centres of mass.
+struct EquilibriumSolver::Reference {
+  using Wrench = Eigen::Matrix<double, 6, 1>;
+  std::vector<char> free, removed;  // per object, as in the reference LP
+  std::vector<Wrench> on_a, on_b;   // per contact
 };
 
 // The bodies (in order), then the contacts of theirs that are gone: the LP of
@@ -154,12 +172,13 @@ EquilibriumSolver::EquilibriumSolver(const Scene& scene, const std::vector<Conta
 }
 
 EquilibriumSolver::Lp EquilibriumSolver::build(const std::vector<int>& free, const std::vector<char>& removed,
-                                               bool with_residuals) const {
+                                               bool with_residuals, const std::vector<char>* boundary_fixed) const {
   Lp lp;
   lp.free = free;
   std::vector<int> row_of(scene_.objects.size(), -1);  // first of the body's 6 balance rows
   for (size_t i = 0; i < free.size(); ++i) row_of[free[i]] = static_cast<int>(6 * i);
   lp.row_count = static_cast<int>(6 * free.size());
+  lp.rhs.assign(lp.row_count, 0.0);
 
   for (size_t i = 0; i < free.size(); ++i) {  // weight -m g z at the centroid: no torque about it
     const SceneObject& body = scene_.objects[free[i]];
@@ -174,6 +193,12 @@ EquilibriumSolver::Lp EquilibriumSolver::build(const std::vector<int>& free, con
       seen[k] = 1;
       const Contact& c = contacts_[k];
       if (removed[c.a] || removed[c.b]) continue;
+      const int other = c.a == body ? c.b : c.a;
+      if (boundary_fixed && (*boundary_fixed)[other]) {  // the reference's wrench, as a constant
+        const Reference::Wrench& w = c.a == body ? reference_->on_a[k] : reference_->on_b[k];
+        for (int r = 0; r < 6; ++r) lp.rhs[row_of[body] + r] -= w[r];
+        continue;
+      }
       lp.first_column[k] = static_cast<int>(lp.col_lo.size());
       const Vec3 com_a = scene_.objects[c.a].centreOfMass(), com_b = scene_.objects[c.b].centreOfMass();
       for (const Vec3& p : c.points) {
@@ -205,47 +230,121 @@ EquilibriumSolver::Lp EquilibriumSolver::build(const std::vector<int>& free, con
   return lp;
 }
 
-// A component of at least this many bodies is solved from the basis of the whole
-// pile's LP: the removal analysis asks about the pile less a few bodies, and a
-// warm start needs a handful of pivots where a cold one needs hundreds. Smaller
-// components are cheaper to build on their own.
-constexpr size_t kWarmStartBodies = 8;
+int EquilibriumSolver::countedSolve(const Lp& lp, std::atomic<long>& counter, std::vector<double>* solution) const {
+  ++counter;
+  memo_->columns += static_cast<long>(lp.col_lo.size());
+  return lp.solve(solution);
+}
 
-bool EquilibriumSolver::warmCanStand(const std::vector<int>& bodies, const std::vector<char>& removed) const {
-  Memo& memo = *memo_;
-  std::call_once(memo.base_once, [&] {
-    std::vector<int> movable;
-    for (int i = 0; i < static_cast<int>(scene_.objects.size()); ++i)
-      if (!scene_.objects[i].is_static) movable.push_back(i);
-    const Lp all = build(movable, std::vector<char>(scene_.objects.size(), 0), false);
-    memo.base = std::make_unique<ClpSimplex>(freshModel());
-    all.load(*memo.base);
-    memo.base->dual();
-    memo.base_row.assign(scene_.objects.size(), -1);
-    for (size_t i = 0; i < movable.size(); ++i) memo.base_row[movable[i]] = static_cast<int>(6 * i);
-    memo.base_column = all.first_column;
-  });
-  // The same LP as build(bodies, removed): the balance rows of every other body are
-  // left free (it is held, or gone) and the forces of contacts with a removed body are 0.
-  std::unique_lock<std::mutex> copying(memo.base_mutex);
-  ClpSimplex lp(*memo.base);
-  copying.unlock();
-  std::vector<char> in_component(scene_.objects.size(), 0);
-  for (int body : bodies) in_component[body] = 1;
-  for (size_t i = 0; i < scene_.objects.size(); ++i)
-    if (memo.base_row[i] >= 0 && !in_component[i])
-      for (int r = memo.base_row[i]; r < memo.base_row[i] + 6; ++r) {
-        lp.setRowLower(r, -COIN_DBL_MAX);
-        lp.setRowUpper(r, COIN_DBL_MAX);
-      }
+bool EquilibriumSolver::setReference(const std::vector<int>& free, const std::vector<char>& removed) {
+  const Lp lp = build(free, removed, false);
+  std::vector<double> x;
+  if (countedSolve(lp, memo_->plain, &x) != 0) return false;
+  auto reference = std::make_shared<Reference>();
+  reference->free.assign(scene_.objects.size(), 0);
+  for (int body : free) reference->free[body] = 1;
+  reference->removed = removed;
+  reference->on_a.assign(contacts_.size(), Reference::Wrench::Zero());
+  reference->on_b.assign(contacts_.size(), Reference::Wrench::Zero());
   for (size_t k = 0; k < contacts_.size(); ++k) {
+    if (lp.first_column[k] < 0) continue;
     const Contact& c = contacts_[k];
-    if ((!removed[c.a] && !removed[c.b]) || memo.base_column[k] < 0) continue;
-    const int columns = static_cast<int>(c.points.size() * generators_[k].size());
-    for (int j = memo.base_column[k]; j < memo.base_column[k] + columns; ++j) lp.setColumnUpper(j, 0.0);
+    const Vec3 com_a = scene_.objects[c.a].centreOfMass(), com_b = scene_.objects[c.b].centreOfMass();
+    int col = lp.first_column[k];
+    for (const Vec3& p : c.points)
+      for (const Vec3& g : generators_[k]) {
+        const Vec3 f = x[col++] * g;
+        reference->on_a[k].head<3>() += f;
+        reference->on_a[k].tail<3>() += (p - com_a).cross(f);
+        reference->on_b[k].head<3>() -= f;
+        reference->on_b[k].tail<3>() -= (p - com_b).cross(f);
+      }
   }
-  lp.dual();
-  return lp.status() == 0;
+  reference_ = std::move(reference);
+  return true;
+}
+
+// Components smaller than this are solved whole: a region's two LPs would cost more.
+constexpr size_t kRegionalBodies = 8;
+
+// Regions of a component around the bodies whose reference balance no longer
+// holds (see EquilibriumSolver): grown by contact hops, one, then two, then four
+// more at a time, up to the whole component.
+class EquilibriumSolver::Region {
+ public:
+  Region(const EquilibriumSolver& solver, const std::vector<int>& bodies, const std::vector<char>& removed)
+      : solver_(solver), bodies_(bodies), removed_(removed), in_component_(solver.scene_.objects.size(), 0),
+        in_region_(solver.scene_.objects.size(), 0) {
+    const Reference& ref = *solver.reference_;
+    for (int body : bodies) in_component_[body] = 1;
+    for (int body : bodies) {
+      bool disturbed = !ref.free[body] || ref.removed[body];  // not balanced in the reference
+      for (int k : solver.contacts_of_[body]) {  // ... or touching something gone since
+        const Contact& c = solver.contacts_[k];
+        const int other = c.a == body ? c.b : c.a;
+        if (removed[other] && !ref.removed[other]) disturbed = true;
+      }
+      if (disturbed) add(body);
+    }
+    frontier_ = members_;
+  }
+  bool empty() const { return members_.empty(); }
+  bool whole() const { return members_.size() == bodies_.size(); }
+  std::vector<int> members() const {
+    std::vector<int> sorted = members_;
+    std::sort(sorted.begin(), sorted.end());
+    return sorted;
+  }
+  // The bodies of the component beyond the region: their forces on it are the reference's.
+  std::vector<char> boundary() const {
+    std::vector<char> fixed(in_component_.size(), 0);
+    for (int body : bodies_)
+      if (!in_region_[body]) fixed[body] = 1;
+    return fixed;
+  }
+  void grow() {
+    for (int h = 0; h < hops_ && !frontier_.empty(); ++h) {
+      std::vector<int> next;
+      for (int body : frontier_)
+        for (int k : solver_.contacts_of_[body]) {
+          const Contact& c = solver_.contacts_[k];
+          const int other = c.a == body ? c.b : c.a;
+          if (in_component_[other] && !in_region_[other] && !removed_[other]) {
+            add(other);
+            next.push_back(other);
+          }
+        }
+      frontier_ = std::move(next);
+    }
+    hops_ *= 2;
+  }
+
+ private:
+  void add(int body) {
+    in_region_[body] = 1;
+    members_.push_back(body);
+  }
+  const EquilibriumSolver& solver_;
+  const std::vector<int>& bodies_;
+  const std::vector<char>& removed_;
+  std::vector<char> in_component_, in_region_;
+  std::vector<int> members_, frontier_;
+  int hops_ = 1;
+};
+
+std::optional<bool> EquilibriumSolver::regionalCanStand(const std::vector<int>& bodies,
+                                                        const std::vector<char>& removed) const {
+  Region region(*this, bodies, removed);
+  if (region.empty()) return true;  // the reference itself balances every body
+  for (; !region.whole(); region.grow()) {
+    const std::vector<int> members = region.members();
+    const std::vector<char> boundary = region.boundary();
+    // Stands with its boundary at the reference forces: the component stands.
+    if (countedSolve(build(members, removed, false, &boundary), memo_->regional, nullptr) == 0) return true;
+    // Cannot stand even with every body beyond it held: the component cannot.
+    if (countedSolve(build(members, removed, false), memo_->regional, nullptr) != 0) return false;
+  }
+  return std::nullopt;  // the whole component: the query's own LP
 }
 
 bool EquilibriumSolver::componentCanStand(const std::vector<int>& bodies, const std::vector<char>& removed) const {
@@ -255,13 +354,13 @@ bool EquilibriumSolver::componentCanStand(const std::vector<int>& bodies, const 
     const auto it = memo_->answers.find(key);
     if (it != memo_->answers.end()) return it->second;
   }
-  const bool all_movable = std::none_of(bodies.begin(), bodies.end(), [&](int b) { return scene_.objects[b].is_static; });
-  const bool stands = bodies.size() >= kWarmStartBodies && all_movable
-                          ? warmCanStand(bodies, removed)
-                          : build(bodies, removed, false).solve(nullptr) == 0;
+  std::optional<bool> stands;
+  if (reference_ && options_.regional_certificates && bodies.size() >= kRegionalBodies)
+    stands = regionalCanStand(bodies, removed);
+  if (!stands) stands = countedSolve(build(bodies, removed, false), memo_->plain, nullptr) == 0;
   const std::lock_guard<std::mutex> lock(memo_->mutex);
-  memo_->answers.emplace(std::move(key), stands);
-  return stands;
+  memo_->answers.emplace(std::move(key), *stands);
+  return *stands;
 }
 
 bool EquilibriumSolver::canStand(const std::vector<int>& free, const std::vector<char>& removed) const {
@@ -301,8 +400,9 @@ bool EquilibriumSolver::canStand(const std::vector<int>& free, const std::vector
 
 std::vector<int> EquilibriumSolver::leastResidualFailures(const std::vector<int>& free,
                                                           const std::vector<char>& removed) const {
-  // Always solved cold, as built: its optimum need not be unique, and the failing
-  // set must not depend on where the simplex started. Memoised like canStand.
+  // Always solved whole, from scratch: its optimum need not be unique, and the
+  // failing set must not depend on where the simplex started (a warm start, a
+  // barrier or a region can each end at another optimum). Memoised like canStand.
   std::vector<int> key = lpKey(free, removed, contacts_of_, contacts_);
   {
     const std::lock_guard<std::mutex> lock(memo_->mutex);
@@ -319,14 +419,12 @@ std::vector<int> EquilibriumSolver::solveLeastResidual(const std::vector<int>& f
                                                        const std::vector<char>& removed) const {
   const Lp lp = build(free, removed, true);
   std::vector<double> x;
-  if (lp.solve(&x) != 0) return free;  // cannot happen with residuals; be conservative
-  std::vector<int> failing;
-  for (size_t i = 0; i < free.size(); ++i) {
-    double residual = 0.0;
-    for (int r = 0; r < 12; ++r) residual += x[lp.first_residual + 12 * i + r];
-    if (residual > kResidualThreshold) failing.push_back(free[i]);
-  }
-  return failing;
+  if (countedSolve(lp, memo_->residual, &x) != 0) return free;  // cannot happen with residuals; be conservative
+  return lp.failing(x);
+}
+
+LpCounts EquilibriumSolver::lpCounts() const {
+  return {memo_->plain.load(), memo_->regional.load(), memo_->residual.load(), memo_->columns.load()};
 }
 
 }  // namespace unpile

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <memory>
 #include <set>
 #include <thread>
 
@@ -93,30 +94,62 @@ std::vector<int> fallingAfterRemoval(const EquilibriumSolver& solver, const Scen
   return fallen;
 }
 
+namespace {
+
+// Does the pile as given stand? Fills the report's equilibrium and unstable
+// objects, and sets the solver's reference: the pile, less what cannot stand.
+std::vector<int> movableObjects(const Scene& scene) {
+  std::vector<int> movable;
+  for (int i = 0; i < static_cast<int>(scene.objects.size()); ++i)
+    if (!scene.objects[i].is_static) movable.push_back(i);
+  return movable;
+}
+
+void standAsGiven(EquilibriumSolver& solver, const Scene& scene, SupportReport& report) {
+  const int n = static_cast<int>(scene.objects.size());
+  const std::vector<int> movable = movableObjects(scene);
+  report.equilibrium = solver.setReference(movable, std::vector<char>(n, 0));
+  report.unstable.clear();
+  report.undetermined.clear();
+  if (report.equilibrium) return;
+  // Who cannot: a cascade that starts from nothing removed, seeded by everything.
+  std::vector<int> falling = solver.leastResidualFailures(movable, std::vector<char>(n, 0));
+  std::vector<int> more = fallingAfterRemoval(solver, scene, falling);
+  falling.insert(falling.end(), more.begin(), more.end());
+  std::sort(falling.begin(), falling.end());
+  report.unstable = falling;
+  std::vector<char> removed(n, 0), undetermined(n, 0);
+  for (int u : falling) removed[u] = undetermined[u] = 1;
+  for (int u : falling)
+    for (int x : neighbours(solver, scene, u)) undetermined[x] = 1;
+  for (int i = 0; i < n; ++i)
+    if (undetermined[i]) report.undetermined.push_back(i);
+  std::vector<int> rest;
+  for (int i : movable)
+    if (!removed[i]) rest.push_back(i);
+  solver.setReference(rest, removed);
+}
+
+}  // namespace
+
 SupportReport analyzeSupport(const Scene& scene, const std::vector<Contact>& contacts, const SupportOptions& options) {
   const int n = static_cast<int>(scene.objects.size());
-  const EquilibriumSolver solver(scene, contacts, options.statics);
   SupportReport report;
-  report.act = actRelations(contacts, options.statics);
-
-  // Does the scene as given stand? Every movable object, jointly.
-  std::vector<int> movable;
-  for (int i = 0; i < n; ++i)
-    if (!scene.objects[i].is_static) movable.push_back(i);
-  if (!solver.canStand(movable, std::vector<char>(n, 0))) {
-    report.equilibrium = false;
-    // Who cannot: a cascade that starts from nothing removed, seeded by everything.
-    std::vector<int> falling = solver.leastResidualFailures(movable, std::vector<char>(n, 0));
-    std::vector<int> more = fallingAfterRemoval(solver, scene, falling);
-    falling.insert(falling.end(), more.begin(), more.end());
-    std::sort(falling.begin(), falling.end());
-    report.unstable = falling;
+  StaticsOptions statics = options.statics;
+  auto solver = std::make_unique<EquilibriumSolver>(scene, contacts, statics);
+  if (options.side_friction_when_needed && !statics.side_friction && !solver->setReference(movableObjects(scene), std::vector<char>(n, 0))) {
+    statics.side_friction = true;
+    solver = std::make_unique<EquilibriumSolver>(scene, contacts, statics);
+    report.side_friction_automatic = true;
   }
+  standAsGiven(*solver, scene, report);
+  report.side_friction = statics.side_friction;
+  report.act = actRelations(contacts, statics);
 
   // Which objects to test for removal: every object with a contact.
   std::vector<int> candidates;
   for (int i = 0; i < n; ++i)
-    if (!solver.contactsOf()[i].empty() && !std::binary_search(report.unstable.begin(), report.unstable.end(), i))
+    if (!solver->contactsOf()[i].empty() && !std::binary_search(report.unstable.begin(), report.unstable.end(), i))
       candidates.push_back(i);
 
   std::vector<std::vector<int>> falls(n);      // per removed object
@@ -126,12 +159,12 @@ SupportReport analyzeSupport(const Scene& scene, const std::vector<Contact>& con
     std::vector<char> removed(n, 0);
     removed[z] = 1;
     for (int u : report.unstable) removed[u] = 1;
-    for (int x : neighbours(solver, scene, z))
-      if (!removed[x] && !solver.canStand({x}, removed)) direct[z].push_back(x);
+    for (int x : neighbours(*solver, scene, z))
+      if (!removed[x] && !solver->canStand({x}, removed)) direct[z].push_back(x);
     if (options.analysis == SupportAnalysis::kCascade) {
       std::vector<int> gone = report.unstable;
       gone.push_back(z);
-      falls[z] = fallingAfterRemoval(solver, scene, gone);
+      falls[z] = fallingAfterRemoval(*solver, scene, gone);
     }
   });
 
@@ -159,6 +192,7 @@ SupportReport analyzeSupport(const Scene& scene, const std::vector<Contact>& con
   std::sort(report.support.begin(), report.support.end(), [](const SupportRelation& a, const SupportRelation& b) {
     return std::tie(a.supporter, a.supported) < std::tie(b.supporter, b.supported);
   });
+  report.lps = solver->lpCounts();
   return report;
 }
 

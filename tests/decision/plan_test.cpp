@@ -84,13 +84,16 @@ void expectWellFormed(const Scene& scene, const Plan& plan) {
     }
   }
   EXPECT_LE(static_cast<int>(plan.steps.size()), scene.movableCount());
+  EXPECT_EQ(plan.complete, plan.outcome == PlanOutcome::kComplete);
   if (plan.complete) {
     EXPECT_EQ(static_cast<int>(seen.size()), scene.movableCount());
     EXPECT_TRUE(plan.note.empty()) << plan.note;
-  } else {
+  } else if (plan.outcome == PlanOutcome::kNoSafeRemoval) {
     EXPECT_FALSE(plan.note.empty());
     ASSERT_FALSE(plan.steps.empty());
     EXPECT_FALSE(plan.steps.back().moved.empty());
+  } else {  // what is left cannot stand: the plan stops before a step it cannot vouch for
+    EXPECT_NE(plan.note.find("cannot stand"), std::string::npos) << plan.note;
   }
 }
 
@@ -226,12 +229,22 @@ TEST(Plan, TerminatesAndIsDeterministicOnEveryTestScene) {
   EXPECT_GE(scenes, 10);
 }
 
-// Not-at-rest scenes still give a finite plan.
-TEST(Plan, TerminatesOnSceneNotAtRest) {
+// A scene that cannot stand as given: every object is touching the ones that
+// cannot, so none is called safe, and the plan stops at once and says why.
+TEST(Plan, StopsOnSceneNotAtRest) {
   const SceneDocument doc = readScene(dataPath("staircase.json"));
-  ASSERT_FALSE(analyzeScene(doc.scene).support.equilibrium);
+  const SceneAnalysis analysis = analyzeScene(doc.scene);
+  ASSERT_FALSE(analysis.support.equilibrium);
+  EXPECT_TRUE(analysis.decision.safest.empty());
+  for (const ObjectDecision& o : analysis.decision.objects) {
+    EXPECT_FALSE(o.determined) << doc.scene.objects[o.object].id;
+    EXPECT_FALSE(o.safe()) << doc.scene.objects[o.object].id;
+  }
   const Plan plan = planUnloading(doc.scene);
   expectWellFormed(doc.scene, plan);
+  EXPECT_EQ(plan.outcome, PlanOutcome::kCannotStand);
+  EXPECT_FALSE(plan.complete);
+  EXPECT_TRUE(plan.steps.empty());
 }
 
 // An empty pile: nothing to do, complete.

@@ -14,12 +14,15 @@ struct ObjectDecision {
   int object = 0;
   std::vector<int> supports;
   int cost = 0;
-  bool safe() const { return cost == 0; }
+  // False when the pile cannot stand as given and this object is one that cannot,
+  // or touches one (SupportReport::undetermined): its cost is not evidence.
+  bool determined = true;
+  bool safe() const { return determined && cost == 0; }  // shown to move nothing when removed
 };
 
 struct Decision {
   std::vector<ObjectDecision> objects;  // movable objects in scene order
-  std::vector<int> safest;              // movable objects of least cost
+  std::vector<int> safest;              // determined objects of least cost; empty when none is determined
 };
 
 Decision decide(const Scene& scene, const SupportReport& report);
@@ -44,9 +47,17 @@ struct PlanStep {
   std::vector<int> moved;         // objects expected to move (the last step of a plan that stops)
 };
 
+enum class PlanOutcome {
+  kComplete,      // every movable object is removed
+  kNoSafeRemoval, // every removal moves something, even with one object held
+  kCannotStand,   // what is left cannot stand as given: no removal can be shown safe
+};
+std::string toString(PlanOutcome outcome);  // "complete", "no_safe_removal", "cannot_stand"
+
 struct Plan {
   std::vector<PlanStep> steps;
   bool complete = false;  // every movable object is removed
+  PlanOutcome outcome = PlanOutcome::kComplete;
   std::string note;       // why the plan stopped early, if it did
 };
 
@@ -54,7 +65,8 @@ struct Plan {
 // again. When every removal moves something, a second arm holds an object that
 // the removal would move; while it is held, objects that are safe to take with it
 // held are taken, and the held one is taken as soon as that moves nothing. If no
-// such pair exists, the plan stops and says which objects would move.
+// such pair exists, the plan stops and says which objects would move. Only
+// determined objects are taken: when nothing left is, the plan stops.
 Plan planUnloading(const Scene& scene, const AnalysisOptions& options = {});
 
 }  // namespace unpile

@@ -13,7 +13,9 @@
 // bounds, which couples bodies solved together.
 #include <unpile/contacts/contacts.hpp>
 
+#include <atomic>
 #include <memory>
+#include <optional>
 #include <vector>
 
 namespace unpile {
@@ -26,6 +28,9 @@ struct StaticsOptions {
   bool side_friction = false;
   double vertical_plane_tolerance_deg = 1.0;  // planes this close to vertical give no ACT
   double gravity = 9.81;                      // m/s^2, along -z
+  // Decide large components on regions first (EquilibriumSolver): same answers,
+  // far fewer and smaller LPs. Off: every component is one LP, whole.
+  bool regional_certificates = true;
 };
 
 // ACT(actor, reactor), Proposition 5.1: across a plane that is not vertical, the
@@ -35,24 +40,6 @@ struct Act {
 };
 std::vector<Act> actRelations(const std::vector<Contact>& contacts, const StaticsOptions& options = {});
 
-// Answers "can these bodies stand?" for one scene and its contacts. Thread-safe.
-//
-// How queries are answered (the answers are those of one LP per query, built from
-// scratch; see docs/benchmarks.md "Support analysis" for the effect):
-//  * A query's LP is block-diagonal over the connected components of the free
-//    bodies (masses are per body; only a contact between two free bodies couples
-//    them), so each component is solved on its own.
-//  * A component's LP depends only on its bodies and on which of their contacts
-//    are gone, so its answer is memoised on exactly that: the removal analysis
-//    asks the same question many times.
-//  * A component of 8 or more bodies is solved from the optimal basis of the LP
-//    of all movable bodies (built and solved once): the same LP with the rows of
-//    bodies outside the component made free and the forces of removed contacts
-//    bounded to 0. A cascade asks about the pile less a few bodies, which takes a
-//    few dozen pivots from there instead of hundreds from scratch.
-//  * leastResidualFailures is always solved from scratch, as built (its optimum
-//    need not be unique, and the failing set must not depend on the start).
-//  * Programs that solve many LPs should call retainLpWorkspace() once first.
 // Process-wide allocator tuning for programs that solve many small LPs; the
 // library never calls it itself. CLP's factorization allocates about 1 MB of work
 // areas per solve, even for a 6-row LP, and frees them after it; glibc's default
@@ -63,6 +50,34 @@ std::vector<Act> actRelations(const std::vector<Contact>& contacts, const Static
 // no-op.
 void retainLpWorkspace();
 
+// LPs solved so far by one solver, for benchmarks and reports.
+struct LpCounts {
+  long plain = 0;     // a component's LP, whole
+  long regional = 0;  // LPs over a region of a component (certificates, see canStand)
+  long residual = 0;  // least-residual LPs
+  long columns = 0;   // columns of all of them, summed
+};
+
+// Answers "can these bodies stand?" for one scene and its contacts. Thread-safe.
+//
+// How queries are answered (every answer is the exact answer of the one LP of
+// the query; docs/benchmarks.md "Support analysis" measures the effect):
+//  * A query's LP is block-diagonal over the connected components of the free
+//    bodies (masses are per body; only a contact between two free bodies couples
+//    them), so each component is solved on its own.
+//  * A component's LP depends only on its bodies and on which of their contacts
+//    are gone, so its answer is memoised on exactly that: the removal analysis
+//    asks the same question many times.
+//  * Regional certificates, once a reference solution is set (setReference):
+//    a removal disturbs the balance of the bodies next to what is gone, so a
+//    large component is first decided on a region R around them. If R can stand
+//    with the forces on its boundary held at the reference solution, the whole
+//    component stands (outside R the reference still balances every body). If R
+//    cannot stand even with every body beyond it held in place (any boundary
+//    force), the component cannot. Otherwise R grows by contact hops, up to the
+//    whole component, where both LPs are the query's own.
+//  * leastResidualFailures is always solved whole, from scratch (see there).
+//  * Programs that solve many LPs should call retainLpWorkspace() once first.
 class EquilibriumSolver {
  public:
   EquilibriumSolver(const Scene& scene, const std::vector<Contact>& contacts, const StaticsOptions& options = {});
@@ -75,24 +90,37 @@ class EquilibriumSolver {
   // least total residual (a small set that must move for the rest to stand).
   std::vector<int> leastResidualFailures(const std::vector<int>& free, const std::vector<char>& removed) const;
 
+  // Solves the LP of `free` with `removed` gone and, when they stand, keeps its
+  // solution as the reference of the regional certificates. Returns whether they
+  // stand. Not thread-safe: call it before querying from several threads.
+  bool setReference(const std::vector<int>& free, const std::vector<char>& removed);
+
   // Contacts of each object (indices into the contact list).
   const std::vector<std::vector<int>>& contactsOf() const { return contacts_of_; }
   const std::vector<Contact>& contacts() const { return contacts_; }
+  LpCounts lpCounts() const;
 
  private:
   struct Lp;
   struct Memo;
-  Lp build(const std::vector<int>& free, const std::vector<char>& removed, bool with_residuals) const;
+  struct Reference;
+  class Region;
+  // Contacts to `boundary_fixed` bodies carry the reference's forces as constants.
+  Lp build(const std::vector<int>& free, const std::vector<char>& removed, bool with_residuals,
+           const std::vector<char>* boundary_fixed = nullptr) const;
   bool componentCanStand(const std::vector<int>& bodies, const std::vector<char>& removed) const;
-  bool warmCanStand(const std::vector<int>& bodies, const std::vector<char>& removed) const;
+  std::optional<bool> regionalCanStand(const std::vector<int>& bodies, const std::vector<char>& removed) const;
   std::vector<int> solveLeastResidual(const std::vector<int>& free, const std::vector<char>& removed) const;
+  int warmSolve(const std::vector<int>& free, const std::vector<char>& removed, std::vector<int>* failing) const;
+  int countedSolve(const Lp& lp, std::atomic<long>& counter, std::vector<double>* solution) const;
 
   const Scene& scene_;
   std::vector<Contact> contacts_;
   StaticsOptions options_;
   std::vector<std::vector<int>> contacts_of_;
-  std::vector<Vec3List> generators_;  // per contact, force directions on object a
-  std::shared_ptr<Memo> memo_;        // shared by copies: answers depend on scene and contacts only
+  std::vector<Vec3List> generators_;     // per contact, force directions on object a
+  std::shared_ptr<Memo> memo_;           // shared by copies: answers depend on scene and contacts only
+  std::shared_ptr<const Reference> reference_;
 };
 
 }  // namespace unpile

@@ -19,6 +19,11 @@ enum class SupportAnalysis {
 struct SupportOptions {
   SupportAnalysis analysis = SupportAnalysis::kCascade;
   StaticsOptions statics;
+  // A pile that was seen at rest stands: when it cannot stand as given in the
+  // thesis' model (no friction across vertical contacts, statics.side_friction
+  // off), analyse it with side friction instead. The report says which model
+  // answered. Off: the thesis' model as set, whatever the outcome.
+  bool side_friction_when_needed = true;
   int threads = 0;  // removals analysed in parallel; 0: all hardware threads
 };
 
@@ -30,6 +35,13 @@ struct SupportRelation {
 struct SupportReport {
   bool equilibrium = true;   // the scene as given can be at rest jointly
   std::vector<int> unstable; // when not: the objects that cannot
+  // Objects whose removal answers cannot be trusted: the unstable ones and every
+  // movable object touching one (it may be pushed or dragged when they move).
+  // The other answers assume the unstable objects have fallen away.
+  std::vector<int> undetermined;
+  bool side_friction = false;            // the model that answered allowed friction across vertical contacts
+  bool side_friction_automatic = false;  // ... because the pile could not stand without it
+  LpCounts lps;
   std::vector<Act> act;
   std::vector<SupportRelation> support;          // sorted by (supporter, supported)
   std::vector<std::vector<int>> supports;        // per object: movable objects that lose rest without it
