@@ -24,6 +24,10 @@ void addAnalysisOptions(CLI::App& app, AnalysisFlags& flags, bool choose_analysi
                  "without it), thesis (never, §5.2.3 case 3) or side (always)")
       ->check(CLI::IsMember({"auto", "thesis", "side"}));
   app.add_flag("--side-friction", flags.side_friction, "the same as --friction-model side");
+  app.add_option("--failure-scope", flags.failure_scope,
+                 "who falls when what is left cannot stand jointly: the least-residual bodies of the whole "
+                 "connected component (default) or of the nearest region around the removal that cannot stand")
+      ->check(CLI::IsMember({"component", "nearest"}));
 }
 
 AnalysisOptions resolved(const AnalysisFlags& flags) {
@@ -32,6 +36,8 @@ AnalysisOptions resolved(const AnalysisFlags& flags) {
   const std::string model = flags.side_friction ? "side" : flags.friction_model;
   o.support.statics.side_friction = model == "side";
   o.support.side_friction_when_needed = model == "auto";
+  o.support.statics.failure_scope = flags.failure_scope == "nearest" ? StaticsOptions::FailureScope::kNearest
+                                                                      : StaticsOptions::FailureScope::kComponent;
   return o;
 }
 

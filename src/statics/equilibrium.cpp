@@ -347,6 +347,22 @@ std::optional<bool> EquilibriumSolver::regionalCanStand(const std::vector<int>& 
   return std::nullopt;  // the whole component: the query's own LP
 }
 
+// The least-residual failures of the first region (in the certificates' order of
+// growth) that cannot stand with every body beyond it held; nullopt when only the
+// whole component cannot.
+std::optional<std::vector<int>> EquilibriumSolver::nearestFailures(const std::vector<int>& bodies,
+                                                                   const std::vector<char>& removed) const {
+  Region region(*this, bodies, removed);
+  for (; !region.empty() && !region.whole(); region.grow()) {
+    const Lp held = build(region.members(), removed, true);
+    std::vector<double> x;
+    if (countedSolve(held, memo_->residual, &x) != 0) continue;
+    std::vector<int> failing = held.failing(x);
+    if (!failing.empty()) return failing;
+  }
+  return std::nullopt;
+}
+
 bool EquilibriumSolver::componentCanStand(const std::vector<int>& bodies, const std::vector<char>& removed) const {
   std::vector<int> key = lpKey(bodies, removed, contacts_of_, contacts_);
   {
@@ -400,19 +416,23 @@ bool EquilibriumSolver::canStand(const std::vector<int>& free, const std::vector
 
 std::vector<int> EquilibriumSolver::leastResidualFailures(const std::vector<int>& free,
                                                           const std::vector<char>& removed) const {
-  // Always solved whole, from scratch: its optimum need not be unique, and the
-  // failing set must not depend on where the simplex started (a warm start, a
-  // barrier or a region can each end at another optimum). Memoised like canStand.
+  // Always solved from scratch: its optimum need not be unique, and the failing
+  // set must not depend on where the simplex started (a warm start or a barrier
+  // can end at another optimum). Memoised like canStand.
   std::vector<int> key = lpKey(free, removed, contacts_of_, contacts_);
   {
     const std::lock_guard<std::mutex> lock(memo_->mutex);
     const auto it = memo_->failures.find(key);
     if (it != memo_->failures.end()) return it->second;
   }
-  const std::vector<int> failing = solveLeastResidual(free, removed);
+  std::optional<std::vector<int>> failing;
+  if (reference_ && options_.failure_scope == StaticsOptions::FailureScope::kNearest &&
+      free.size() >= kRegionalBodies)
+    failing = nearestFailures(free, removed);
+  if (!failing) failing = solveLeastResidual(free, removed);
   const std::lock_guard<std::mutex> lock(memo_->mutex);
-  memo_->failures.emplace(std::move(key), failing);
-  return failing;
+  memo_->failures.emplace(std::move(key), *failing);
+  return *failing;
 }
 
 std::vector<int> EquilibriumSolver::solveLeastResidual(const std::vector<int>& free,

@@ -31,6 +31,13 @@ struct StaticsOptions {
   // Decide large components on regions first (EquilibriumSolver): same answers,
   // far fewer and smaller LPs. Off: every component is one LP, whole.
   bool regional_certificates = true;
+  // Who must fall when bodies cannot stand jointly (leastResidualFailures):
+  // kComponent, the least-residual solution over their whole connected component;
+  // kNearest, over the smallest region around what changed since the reference
+  // that cannot stand with the bodies beyond it held (the region of the
+  // certificates), so the blame stays near the removal and the LP stays small.
+  enum class FailureScope { kComponent, kNearest };
+  FailureScope failure_scope = FailureScope::kComponent;
 };
 
 // ACT(actor, reactor), Proposition 5.1: across a plane that is not vertical, the
@@ -76,7 +83,8 @@ struct LpCounts {
 //    cannot stand even with every body beyond it held in place (any boundary
 //    force), the component cannot. Otherwise R grows by contact hops, up to the
 //    whole component, where both LPs are the query's own.
-//  * leastResidualFailures is always solved whole, from scratch (see there).
+//  * leastResidualFailures is solved from scratch, over the whole component or
+//    (StaticsOptions::failure_scope) over the nearest region that cannot stand.
 //  * Programs that solve many LPs should call retainLpWorkspace() once first.
 class EquilibriumSolver {
  public:
@@ -87,7 +95,8 @@ class EquilibriumSolver {
   bool canStand(const std::vector<int>& free, const std::vector<char>& removed) const;
 
   // When they cannot: the bodies that need a residual wrench in the solution of
-  // least total residual (a small set that must move for the rest to stand).
+  // least total residual (a small set that must move for the rest to stand),
+  // over the scope of StaticsOptions::failure_scope.
   std::vector<int> leastResidualFailures(const std::vector<int>& free, const std::vector<char>& removed) const;
 
   // Solves the LP of `free` with `removed` gone and, when they stand, keeps its
@@ -112,6 +121,7 @@ class EquilibriumSolver {
   std::optional<bool> regionalCanStand(const std::vector<int>& bodies, const std::vector<char>& removed) const;
   std::vector<int> solveLeastResidual(const std::vector<int>& free, const std::vector<char>& removed) const;
   int warmSolve(const std::vector<int>& free, const std::vector<char>& removed, std::vector<int>* failing) const;
+  std::optional<std::vector<int>> nearestFailures(const std::vector<int>& bodies, const std::vector<char>& removed) const;
   int countedSolve(const Lp& lp, std::atomic<long>& counter, std::vector<double>* solution) const;
 
   const Scene& scene_;
