@@ -160,14 +160,38 @@ std::vector<std::string> expandScenes(const std::vector<std::string>& inputs) {
   return scenes;
 }
 
-PileAgreement agreeOne(const std::string& path, const AnalysisOptions& analysis, const OracleOptions& oracle) {
+// The oracle of a pile: read from `oracle_dir`/<pile>.oracle.json when it is
+// there, else simulated (and written there, when a folder is given).
+OracleResult oracleOf(const std::string& path, const SceneDocument& doc, const OracleOptions& oracle,
+                      const std::string& oracle_dir) {
+  if (oracle_dir.empty()) return runOracle(doc.scene, oracle);
+  const std::filesystem::path cached =
+      std::filesystem::path(oracle_dir) / (std::filesystem::path(path).stem().string() + ".oracle.json");
+  if (std::filesystem::exists(cached)) {
+    std::ifstream in(cached);
+    const nlohmann::json report = nlohmann::json::parse(in, nullptr, false);
+    if (report.is_discarded()) throw InputError(cached.string(), "", "", "unreadable JSON");
+    try {
+      return oracleFromJson(doc.scene, report, oracle);
+    } catch (const std::invalid_argument& e) {
+      throw InputError(cached.string(), "", "", e.what());
+    }
+  }
+  const OracleResult result = runOracle(doc.scene, oracle);
+  std::filesystem::create_directories(oracle_dir);
+  writeJson(oracleJson(doc.scene, result, oracle), cached.string());
+  return result;
+}
+
+PileAgreement agreeOne(const std::string& path, const AnalysisOptions& analysis, const OracleOptions& oracle,
+                       const std::string& oracle_dir = "") {
   const SceneDocument doc = readScene(path);
   AnalysisOptions local = analysis, cascade = analysis;
   local.support.analysis = SupportAnalysis::kLocal;
   cascade.support.analysis = SupportAnalysis::kCascade;
   const SceneAnalysis a_local = analyzeScene(doc.scene, local);
   const SceneAnalysis a_cascade = analyzeScene(doc.scene, cascade);
-  const OracleResult truth = runOracle(doc.scene, oracle);
+  const OracleResult truth = oracleOf(path, doc, oracle, oracle_dir);
   return comparePile(path, generationKind(doc), doc.scene, a_local, a_cascade, truth, oracle);
 }
 
@@ -393,6 +417,10 @@ Action addAgree(CLI::App& app) {
   app.add_option("--format", *format, "json (default) or table (confusion matrices and disagreements)")
       ->check(CLI::IsMember({"json", "table"}));
   app.add_flag("--merge", *merge, "the inputs are agree reports (JSON): combine them without simulating");
+  auto oracle_dir = std::make_shared<std::string>();
+  app.add_option("--oracle-dir", *oracle_dir,
+                 "reuse the oracle reports in this folder (PILE.oracle.json, as `unpile oracle` writes them) and "
+                 "write there the ones that are missing: judging another analysis then simulates nothing");
   app.add_option("--max-listed", *listed, "table: disagreements listed per analysis (default 200)")
       ->check(CLI::NonNegativeNumber);
   addOracleOptions(app, *flags);
@@ -417,7 +445,7 @@ Action addAgree(CLI::App& app) {
       ProgressBar bar(flags->progress, "piles");
       for (size_t k = 0; k < scenes.size(); ++k) {
         bar.update(static_cast<long>(k), static_cast<long>(scenes.size()), scenes[k]);
-        piles.push_back(agreeOne(scenes[k], resolved(*analysis), o));
+        piles.push_back(agreeOne(scenes[k], resolved(*analysis), o, *oracle_dir));
       }
       bar.update(static_cast<long>(scenes.size()), static_cast<long>(scenes.size()));
       bar.finish();

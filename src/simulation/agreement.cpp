@@ -103,14 +103,18 @@ AnalysisAgreement compareOne(const Scene& scene, const SceneAnalysis& analysis, 
   for (int u : analysis.support.unstable) a.unstable.push_back(scene.objects[u].id);
   const PairSorter sorter(scene, analysis, thresholds);
   std::map<int, std::set<int>> predicted;
-  for (const ObjectDecision& d : analysis.decision.objects) predicted[d.object] = {d.supports.begin(), d.supports.end()};
+  std::set<int> unsafe;  // what the robot must not take: it moves something, or the analysis cannot say
+  for (const ObjectDecision& d : analysis.decision.objects) {
+    predicted[d.object] = {d.supports.begin(), d.supports.end()};
+    if (!d.safe()) unsafe.insert(d.object);
+  }
   std::vector<int> movable;
   for (size_t i = 0; i < scene.objects.size(); ++i)
     if (!scene.objects[i].is_static) movable.push_back(static_cast<int>(i));
   for (const RemovalOutcome& r : oracle.removals) {
     const std::set<int>& supports = predicted[r.removed];
     const std::set<int> moved(r.moved.begin(), r.moved.end());
-    a.removal.add(!supports.empty(), !moved.empty());
+    a.removal.add(unsafe.count(r.removed) > 0, !moved.empty());
     for (int x : movable)
       if (x != r.removed) a.pair.add(supports.count(x) > 0, moved.count(x) > 0);
     if (supports == moved) continue;

@@ -201,4 +201,52 @@ nlohmann::json oracleJson(const Scene& scene, const OracleResult& result, const 
             {"materials", "mass: mean of the scene's [min, max] (its single value when given); friction as given"}}}};
 }
 
+OracleResult oracleFromJson(const Scene& scene, const nlohmann::json& report, const OracleOptions& options) {
+  auto index = [&](const nlohmann::json& id) {
+    const auto i = scene.find(id.get<std::string>());
+    if (!i) throw std::invalid_argument("object " + id.get<std::string>() + " is not in the scene");
+    return *i;
+  };
+  auto indices = [&](const nlohmann::json& ids) {
+    std::vector<int> list;
+    for (const nlohmann::json& id : ids) list.push_back(index(id));
+    std::sort(list.begin(), list.end());
+    return list;
+  };
+  try {
+    const nlohmann::json& o = report.at("oracle");
+    if (o.at("translation_threshold").get<double>() != options.translation_threshold ||
+        o.at("rotation_threshold_deg").get<double>() != options.rotation_threshold_deg)
+      throw std::invalid_argument("the report was made with other movement thresholds");
+    OracleResult result;
+    const size_t n = scene.objects.size();
+    for (const nlohmann::json& r : report.at("removals")) {
+      RemovalOutcome outcome;
+      outcome.removed = index(r.at("removed"));
+      outcome.moved = indices(r.at("moved"));
+      outcome.max_translation = r.at("max_translation").get<double>();
+      outcome.max_rotation_deg = r.at("max_rotation_deg").get<double>();
+      outcome.simulated_time = r.at("simulated_time").get<double>();
+      outcome.translation.assign(n, 0.0);
+      outcome.rotation_deg.assign(n, 0.0);
+      for (const nlohmann::json& d : r.at("displaced")) {
+        const int x = index(d.at("id"));
+        outcome.translation[x] = d.at("translation").get<double>();
+        outcome.rotation_deg[x] = d.at("rotation_deg").get<double>();
+      }
+      result.removals.push_back(std::move(outcome));
+    }
+    if (static_cast<int>(result.removals.size()) != scene.movableCount())
+      throw std::invalid_argument("the report has " + std::to_string(result.removals.size()) +
+                                  " removals, the scene " + std::to_string(scene.movableCount()) + " movable objects");
+    const nlohmann::json& control = report.at("control");
+    result.control_moved = indices(control.at("moved"));
+    result.control_max_translation = control.at("max_translation").get<double>();
+    result.control_max_rotation_deg = control.at("max_rotation_deg").get<double>();
+    return result;
+  } catch (const nlohmann::json::exception& e) {
+    throw std::invalid_argument(std::string("not an oracle report: ") + e.what());
+  }
+}
+
 }  // namespace unpile

@@ -80,6 +80,18 @@ TEST(Agreement, CountsRemovalsAndOrderedPairs) {
   EXPECT_EQ(p.cascade.disagreements[0].oracle, (std::vector<std::string>{"B"}));
 }
 
+// An undetermined object is not called safe: its removal counts as "unsafe",
+// though it supports nothing.
+TEST(Agreement, UndeterminedRemovalIsUnsafe) {
+  const Scene s = threeBoxes();
+  SceneAnalysis cascade = analysisWith({{}, {}, {}});
+  cascade.decision.objects[2].determined = false;  // C
+  const PileAgreement p = comparePile("pile.json", "box", s, cascade, cascade, oracleWith({{}, {}, {}}));
+  EXPECT_EQ(p.cascade.removal.fp, 1);
+  EXPECT_EQ(p.cascade.removal.tn, 2);
+  EXPECT_EQ(p.cascade.pair.fp, 0);
+}
+
 TEST(Agreement, MissedRemovalIsAFalseNegative) {
   const Scene s = threeBoxes();
   const SceneAnalysis none = analysisWith({{}, {}, {}});

@@ -124,5 +124,25 @@ TEST(Oracle, ThresholdsAndJson) {
   EXPECT_THROW(runOracle(s, zero), std::invalid_argument);
 }
 
+// A report read back gives what the simulation gave: moved sets, deviations of
+// the displaced objects, the control run; other thresholds are refused.
+TEST(Oracle, ReportReadsBack) {
+  const Scene s = stack();
+  const OracleResult r = runOracle(s);
+  const OracleResult back = oracleFromJson(s, oracleJson(s, r, OracleOptions{}), OracleOptions{});
+  ASSERT_EQ(back.removals.size(), r.removals.size());
+  for (size_t k = 0; k < r.removals.size(); ++k) {
+    EXPECT_EQ(back.removals[k].removed, r.removals[k].removed);
+    EXPECT_EQ(back.removals[k].moved, r.removals[k].moved);
+    EXPECT_EQ(back.removals[k].max_translation, r.removals[k].max_translation);
+    for (int x : r.removals[k].moved) EXPECT_EQ(back.removals[k].translation[x], r.removals[k].translation[x]);
+  }
+  EXPECT_EQ(back.control_moved, r.control_moved);
+  OracleOptions other;
+  other.translation_threshold = 0.05;
+  EXPECT_THROW(oracleFromJson(s, oracleJson(s, r, OracleOptions{}), other), std::invalid_argument);
+  EXPECT_THROW(oracleFromJson(s, nlohmann::json::object(), OracleOptions{}), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace unpile

@@ -4,7 +4,9 @@
 // (safe vs unsafe) and per ordered pair (SUPP(Z, X) vs "X moved when Z was
 // removed"), as confusion matrices, with the disagreeing removals listed.
 // Positive means "unsafe" / "supports" / "moved"; the analysis is the
-// prediction and the oracle the truth.
+// prediction and the oracle the truth. A removal is "unsafe" per the analysis
+// when the object is not reported safe: it supports something, or it is
+// undetermined (the pile cannot stand as given and it is, or touches, what cannot).
 #include <unpile/decision/decision.hpp>
 #include <unpile/simulation/oracle.hpp>
 

@@ -73,4 +73,12 @@ OracleResult runOracle(const Scene& scene, const OracleOptions& options = {});
 // half a threshold, with their deviations: the borderline cases.
 nlohmann::json oracleJson(const Scene& scene, const OracleResult& result, const OracleOptions& options);
 
+// An oracle report read back (for re-judging an analysis without simulating
+// again): moved sets, largest deviations, and per object the deviations of the
+// "displaced" objects (0 for the others, which stayed within half a threshold).
+// Final poses are not in the report and stay empty. Throws std::invalid_argument
+// when the report does not fit the scene, or was made with other thresholds than
+// `options`' (then its "moved" sets mean something else).
+OracleResult oracleFromJson(const Scene& scene, const nlohmann::json& report, const OracleOptions& options);
+
 }  // namespace unpile
