@@ -1,0 +1,165 @@
+// The analysis on physics-settled piles (tests/data/settled, made by `unpile
+// generate ... --seed 5`): the regional certificates give exactly the answers of
+// one LP per component, verdict by verdict and support set by support set; parts
+// of a pile that do not touch do not change each other's answers; and a carton
+// that only friction across vertical contacts can hold stands by default.
+#include <unpile/io/scene_io.hpp>
+#include <unpile/statics/support.hpp>
+
+#include <gtest/gtest.h>
+
+#include "../common/test_scenes.hpp"
+
+#include <string>
+#include <vector>
+
+namespace unpile {
+namespace {
+
+const char* const kPiles[] = {"box50.json", "cylinder40.json", "barrel40.json", "mix50.json"};
+
+Scene settledPile(const std::string& name) {
+  return readScene(std::string(UNPILE_TEST_DATA) + "/settled/" + name).scene;
+}
+
+SupportReport analyze(const Scene& scene, bool regional,
+                      StaticsOptions::FailureScope scope = StaticsOptions::FailureScope::kComponent) {
+  SupportOptions options;
+  options.statics.regional_certificates = regional;
+  options.statics.failure_scope = scope;
+  options.threads = 1;
+  return analyzeSupport(scene, findContacts(scene), options);
+}
+
+void expectSameReport(const SupportReport& a, const SupportReport& b) {
+  EXPECT_EQ(a.equilibrium, b.equilibrium);
+  EXPECT_EQ(a.side_friction, b.side_friction);
+  EXPECT_EQ(a.unstable, b.unstable);
+  EXPECT_EQ(a.undetermined, b.undetermined);
+  EXPECT_EQ(a.supports, b.supports);
+}
+
+// Every support set of the default (regional) analysis equals that of the plain
+// one, and the regional path did run: each pile is one component of 8 or more.
+TEST(SettledPiles, RegionalCertificatesGiveThePlainAnswers) {
+  for (const char* name : kPiles) {
+    SCOPED_TRACE(name);
+    const Scene scene = settledPile(name);
+    const SupportReport regional = analyze(scene, true), plain = analyze(scene, false);
+    expectSameReport(regional, plain);
+    EXPECT_GT(regional.lps.regional, 0);
+    EXPECT_EQ(plain.lps.regional, 0);
+    EXPECT_LT(regional.lps.columns, plain.lps.columns) << "the regions should be smaller LPs";
+  }
+}
+
+// Likewise with the failures taken from the nearest region.
+TEST(SettledPiles, RegionalCertificatesGiveThePlainAnswersWithNearestFailures) {
+  for (const char* name : kPiles) {
+    SCOPED_TRACE(name);
+    const Scene scene = settledPile(name);
+    expectSameReport(analyze(scene, true, StaticsOptions::FailureScope::kNearest),
+                     analyze(scene, false, StaticsOptions::FailureScope::kNearest));
+  }
+}
+
+// Verdict by verdict: with one object removed and every other movable object
+// free, the regional answer (from the reference of the whole pile) is the plain
+// one, whether the rest stands or not.
+TEST(SettledPiles, EachRemovalVerdictMatchesTheWholeLp) {
+  for (const char* name : kPiles) {
+    SCOPED_TRACE(name);
+    const Scene scene = settledPile(name);
+    const std::vector<Contact> contacts = findContacts(scene);
+    StaticsOptions side;
+    side.side_friction = true;
+    StaticsOptions plain_options = side;
+    plain_options.regional_certificates = false;
+    EquilibriumSolver regional(scene, contacts, side);
+    const EquilibriumSolver plain(scene, contacts, plain_options);
+    const int n = static_cast<int>(scene.objects.size());
+    std::vector<int> movable;
+    for (int i = 0; i < n; ++i)
+      if (!scene.objects[i].is_static) movable.push_back(i);
+    if (!regional.setReference(movable, std::vector<char>(n, 0))) continue;  // a pile that does not stand
+    int falls = 0;
+    for (int z : movable) {
+      std::vector<int> rest;
+      for (int i : movable)
+        if (i != z) rest.push_back(i);
+      std::vector<char> removed(n, 0);
+      removed[z] = 1;
+      const bool stands = plain.canStand(rest, removed);
+      EXPECT_EQ(regional.canStand(rest, removed), stands) << "without " << scene.objects[z].id;
+      falls += !stands;
+    }
+    EXPECT_GT(falls, 0) << "some removal should make the rest fail";
+  }
+}
+
+// Two copies of a pile, 20 m apart: each object's answers are those of the pile
+// alone. Nothing done about one part changes the other.
+TEST(SettledPiles, UnconnectedPartsDoNotChangeEachOther) {
+  const Scene one = settledPile("box50.json");
+  Scene two = one;
+  for (const SceneObject& o : one.objects) {
+    SceneObject copy = o;
+    copy.id += "_copy";
+    copy.X_WO.pretranslate(Vec3(20.0, 0.0, 0.0));
+    two.objects.push_back(copy);
+  }
+  const SupportReport alone = analyze(one, true), both = analyze(two, true);
+  const int n = static_cast<int>(one.objects.size());
+  for (int i = 0; i < n; ++i) {
+    std::vector<int> shifted;
+    for (int x : alone.supports[i]) shifted.push_back(x + n);
+    EXPECT_EQ(both.supports[i], alone.supports[i]) << one.objects[i].id;
+    EXPECT_EQ(both.supports[i + n], shifted) << one.objects[i].id << "_copy";
+  }
+  EXPECT_EQ(both.equilibrium, alone.equilibrium);
+}
+
+// A carton wedged between two walls, clear of the floor: only friction across
+// the two vertical contacts can hold it. The thesis' model (no friction there)
+// finds it cannot stand; the default notices the pile cannot stand without
+// side friction and answers with it, and says so.
+TEST(SettledPiles, CartonHeldOnlyBySideFrictionStandsByDefault) {
+  Scene scene;
+  scene.objects = {test::box("floor", {2, 2, 0.1}, {0, 0, -0.05}, true),
+                   test::box("left", {0.1, 1, 1}, {-0.25, 0, 0.5}, true),
+                   test::box("right", {0.1, 1, 1}, {0.25, 0, 0.5}, true),
+                   test::box("carton", {0.4, 0.4, 0.3}, {0, 0, 0.5})};
+  for (SceneObject& o : scene.objects) o.friction = 0.5;
+  const std::vector<Contact> contacts = findContacts(scene);
+  SupportOptions thesis;
+  thesis.side_friction_when_needed = false;
+  const SupportReport strict = analyzeSupport(scene, contacts, thesis);
+  EXPECT_FALSE(strict.equilibrium);
+  EXPECT_FALSE(strict.side_friction);
+  EXPECT_EQ(strict.unstable, std::vector<int>{3});
+
+  const SupportReport report = analyzeSupport(scene, contacts);
+  EXPECT_TRUE(report.equilibrium);
+  EXPECT_TRUE(report.side_friction);
+  EXPECT_TRUE(report.side_friction_automatic);
+  EXPECT_TRUE(report.unstable.empty());
+  // Either wall alone is not enough: each supports the carton.
+  EXPECT_EQ(report.supports[1], std::vector<int>{3});
+  EXPECT_EQ(report.supports[2], std::vector<int>{3});
+}
+
+// A pile that stands in the thesis' model keeps the thesis' model; one that
+// needs side friction gets it. Both stand, as physics had them.
+TEST(SettledPiles, TheThesisModelIsKeptWhereThePileStandsWithIt) {
+  const SupportReport mix = analyze(settledPile("mix50.json"), true);
+  EXPECT_TRUE(mix.equilibrium);
+  EXPECT_FALSE(mix.side_friction);
+  EXPECT_FALSE(mix.side_friction_automatic);
+  const SupportReport box = analyze(settledPile("box50.json"), true);
+  EXPECT_TRUE(box.equilibrium);
+  EXPECT_TRUE(box.side_friction);
+  EXPECT_TRUE(box.side_friction_automatic);
+}
+
+}  // namespace
+}  // namespace unpile
