@@ -33,12 +33,15 @@ std::string format(const char* fmt, auto... args) {
 std::string undeterminedReason(const Scene& scene, const SceneAnalysis& a, int object) {
   const std::vector<int>& unstable = a.support.unstable;
   auto isUnstable = [&](int i) { return std::binary_search(unstable.begin(), unstable.end(), i); };
-  if (isUnstable(object)) return "cannot stand as given";
   std::set<int> touched;
+  bool touches_anything = false;
   for (const Contact& c : a.contacts) {
+    touches_anything = touches_anything || c.a == object || c.b == object;
     if (c.a == object && isUnstable(c.b)) touched.insert(c.b);
     if (c.b == object && isUnstable(c.a)) touched.insert(c.a);
   }
+  if (isUnstable(object))
+    return touches_anything ? "cannot stand as given" : "cannot stand as given: touches nothing (floating)";
   return "touches " + idList(scene, {touched.begin(), touched.end()}) + ", which cannot stand as given";
 }
 

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include "cli_fixture.hpp"
+
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -22,65 +24,12 @@ namespace {
 
 using nlohmann::json;
 namespace fs = std::filesystem;
+using unpile::test::Cli;
+using unpile::test::quote;
+using unpile::test::Result;
+using unpile::test::slurp;
 
 std::string data(const std::string& name) { return std::string(UNPILE_TEST_DATA) + "/cli/" + name; }
-
-std::string quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-std::string slurp(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-struct Result {
-  int status = -1;
-  std::string out, err;
-  json outJson() const { return json::parse(out); }
-};
-
-class Cli : public ::testing::Test {
- protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() / ("unpile_cli_" + std::to_string(::getpid()) + "_" + info->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  // Runs `unpile ARGS` in the temporary directory; `input` (if any) is fed on stdin.
-  Result run(const std::string& args, const std::string& input = "") const {
-    std::string cmd = "cd " + quote(dir_.string()) + " && " + quote(UNPILE_BINARY) + " " + args + " >" +
-                      quote((dir_ / ".stdout").string()) + " 2>" + quote((dir_ / ".stderr").string());
-    if (!input.empty()) cmd += " <" + quote(input);
-    const int rc = std::system(cmd.c_str());
-    Result r;
-    r.status = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
-    r.out = slurp(dir_ / ".stdout");
-    r.err = slurp(dir_ / ".stderr");
-    fs::remove(dir_ / ".stdout");
-    fs::remove(dir_ / ".stderr");
-    return r;
-  }
-
-  fs::path path(const std::string& name) const { return dir_ / name; }
-
-  // Files in the temporary directory (to see that nothing was written).
-  std::vector<std::string> files() const {
-    std::vector<std::string> names;
-    for (const auto& entry : fs::directory_iterator(dir_)) names.push_back(entry.path().filename().string());
-    std::sort(names.begin(), names.end());
-    return names;
-  }
-
-  fs::path dir_;
-};
 
 std::vector<double> position(const json& object) { return object["pose"]["position"].get<std::vector<double>>(); }
 
