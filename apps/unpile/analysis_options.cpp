@@ -25,8 +25,9 @@ void addAnalysisOptions(CLI::App& app, AnalysisFlags& flags, bool choose_analysi
       ->check(CLI::IsMember({"auto", "thesis", "side"}));
   app.add_flag("--side-friction", flags.side_friction, "the same as --friction-model side");
   app.add_option("--failure-scope", flags.failure_scope,
-                 "who falls when what is left cannot stand jointly: the least-residual bodies of the whole "
-                 "connected component (default) or of the nearest region around the removal that cannot stand")
+                 "who falls when what is left cannot stand jointly: the least-residual bodies of the nearest "
+                 "region around the removal that cannot stand (nearest, default) or of the whole connected "
+                 "component (component)")
       ->check(CLI::IsMember({"component", "nearest"}));
 }
 

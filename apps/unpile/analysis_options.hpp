@@ -11,7 +11,7 @@ namespace unpile::cli {
 struct AnalysisFlags {
   std::string analysis = "cascade";
   std::string friction_model = "auto";
-  std::string failure_scope = "component";
+  std::string failure_scope = "nearest";
   bool side_friction = false;  // the older spelling of --friction-model side
   AnalysisOptions options;
 };

@@ -32,12 +32,13 @@ struct StaticsOptions {
   // far fewer and smaller LPs. Off: every component is one LP, whole.
   bool regional_certificates = true;
   // Who must fall when bodies cannot stand jointly (leastResidualFailures):
-  // kComponent, the least-residual solution over their whole connected component;
-  // kNearest, over the smallest region around what changed since the reference
-  // that cannot stand with the bodies beyond it held (the region of the
-  // certificates), so the blame stays near the removal and the LP stays small.
+  // kComponent, the least-residual solution over their whole connected component
+  // (the rule before regions); kNearest (default), over the smallest region around
+  // what changed since the reference that cannot stand with the bodies beyond it
+  // held (the region of the certificates), so the blame stays near the removal
+  // and the LP stays small. Both agree with the oracle alike (docs/evaluation.md).
   enum class FailureScope { kComponent, kNearest };
-  FailureScope failure_scope = FailureScope::kComponent;
+  FailureScope failure_scope = FailureScope::kNearest;
 };
 
 // ACT(actor, reactor), Proposition 5.1: across a plane that is not vertical, the
