@@ -45,13 +45,15 @@ Action addValidate(CLI::App& app) {
 Action addRefine(CLI::App& app) {
   auto scene = std::make_shared<std::string>();
   auto out = std::make_shared<std::string>();
-  auto method = std::make_shared<std::string>("slp");
+  auto method = std::make_shared<std::string>("auto");
   auto options = std::make_shared<RefineOptions>();
   auto summary = std::make_shared<bool>(false);
   app.add_option("scene", *scene, "scene file, or - for stdin")->required();
   app.add_option("--out", *out, "write the refined scene here instead of stdout");
-  app.add_option("--method", *method, "slp (default: all objects at once), astar or dls (thesis Alg. 4.2, 4.3)")
-      ->check(CLI::IsMember({"slp", "astar", "dls"}));
+  app.add_option("--method", *method,
+                 "auto (default: dls when it resolves a few overlaps at once, else slp), slp (all objects at once), "
+                 "astar or dls (thesis Alg. 4.2, 4.3)")
+      ->check(CLI::IsMember({"auto", "slp", "astar", "dls"}));
   app.add_option("--max-nodes", options->max_nodes, "visited-node budget of astar and dls")->check(CLI::PositiveNumber);
   app.add_option("--max-depth", options->max_depth, "depth limit of dls")->check(CLI::PositiveNumber);
   app.add_option("--max-iterations", options->max_iterations, "LP budget of slp")->check(CLI::PositiveNumber);

@@ -13,14 +13,15 @@ std::string toString(RefineMethod method) {
     case RefineMethod::kAStar: return "astar";
     case RefineMethod::kDls: return "dls";
     case RefineMethod::kSlp: return "slp";
+    case RefineMethod::kAuto: return "auto";
   }
   return "?";
 }
 
 RefineMethod refineMethodFromString(const std::string& name) {
-  for (RefineMethod m : {RefineMethod::kAStar, RefineMethod::kDls, RefineMethod::kSlp})
+  for (RefineMethod m : {RefineMethod::kAStar, RefineMethod::kDls, RefineMethod::kSlp, RefineMethod::kAuto})
     if (toString(m) == name) return m;
-  throw std::invalid_argument("unknown refinement method '" + name + "' (astar, dls, slp)");
+  throw std::invalid_argument("unknown refinement method '" + name + "' (astar, dls, slp, auto)");
 }
 
 Scene applyTranslations(const Scene& scene, const std::vector<Vec3>& translations) {
@@ -29,19 +30,46 @@ Scene applyTranslations(const Scene& scene, const std::vector<Vec3>& translation
   return moved;
 }
 
+namespace {
+
+// kAuto tries DLS first on scenes with at most this many overlapping pairs; on
+// more, each DLS expansion (a SAT query per pair and child) costs more than SLP.
+constexpr int kAutoDlsMaxOverlaps = 16;
+
+bool overlapFree(const Scene& scene, const std::vector<Vec3>& translations) {
+  return findOverlaps(scene, translations).empty();
+}
+
+}  // namespace
+
 RefineResult refine(const Scene& scene, const RefineOptions& options) {
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
+  const int initial_overlaps = static_cast<int>(findOverlaps(scene).size());
   refine_detail::SearchOutcome outcome;
-  switch (options.method) {
-    case RefineMethod::kAStar: outcome = refine_detail::aStarSearch(scene, options); break;
-    case RefineMethod::kDls: outcome = refine_detail::depthLimitedSearch(scene, options); break;
-    case RefineMethod::kSlp: outcome = refine_detail::sequentialLinearProgramming(scene, options); break;
+  RefineMethod method = options.method;
+  if (method == RefineMethod::kAuto) {
+    method = RefineMethod::kSlp;
+    if (initial_overlaps <= kAutoDlsMaxOverlaps) {
+      RefineOptions at_once = options;  // about one move per overlapping pair, little backing up
+      at_once.max_nodes = 2 * initial_overlaps + 1;
+      at_once.max_depth = at_once.max_nodes;
+      outcome = refine_detail::depthLimitedSearch(scene, at_once);
+      if (overlapFree(scene, outcome.translations)) method = RefineMethod::kDls;
+    }
+    if (method == RefineMethod::kSlp) outcome = refine_detail::sequentialLinearProgramming(scene, options);
+  } else {
+    switch (method) {
+      case RefineMethod::kAStar: outcome = refine_detail::aStarSearch(scene, options); break;
+      case RefineMethod::kDls: outcome = refine_detail::depthLimitedSearch(scene, options); break;
+      case RefineMethod::kSlp: outcome = refine_detail::sequentialLinearProgramming(scene, options); break;
+      case RefineMethod::kAuto: break;
+    }
   }
   RefineResult result;
   if (options.settle) result.settle_lps = refine_detail::settleDown(scene, outcome.translations);
   result.seconds = std::chrono::duration<double>(Clock::now() - start).count();
-  result.method = options.method;
+  result.method = method;
   result.nodes = outcome.nodes;
   result.translations = std::move(outcome.translations);
   for (size_t i = 0; i < result.translations.size(); ++i) {
@@ -49,7 +77,7 @@ RefineResult refine(const Scene& scene, const RefineOptions& options) {
       throw std::logic_error("refinement moved static object " + scene.objects[i].id);
     result.total_translation += result.translations[i].norm();
   }
-  result.initial_overlaps = static_cast<int>(findOverlaps(scene).size());
+  result.initial_overlaps = initial_overlaps;
   const std::vector<PairOverlap> left = findOverlaps(scene, result.translations);
   result.remaining_overlaps = static_cast<int>(left.size());
   for (const PairOverlap& o : left) result.remaining_depth += o.penetration.depth;

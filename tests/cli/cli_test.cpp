@@ -220,7 +220,7 @@ TEST_F(Cli, RefineSeparatesTheBoxesAndKeepsTheRestOfTheFile) {
 
   const json& info = out["refinement"];
   EXPECT_EQ(info["success"], true);
-  EXPECT_EQ(info["method"], "slp");  // the default
+  EXPECT_EQ(info["method"], "dls");  // the default (auto): one overlapping pair, resolved at once
   ASSERT_TRUE(info["nodes"].is_number_integer());
   EXPECT_GE(info["nodes"].get<int>(), 1);
   ASSERT_TRUE(info["seconds"].is_number());

@@ -366,7 +366,8 @@ TEST(RefineDeterminism, SameInputSameTranslations) {
 TEST(RefineApi, MethodNamesRoundTrip) {
   for (RefineMethod method : kAllMethods) EXPECT_EQ(refineMethodFromString(toString(method)), method);
   EXPECT_THROW(refineMethodFromString("bfs"), std::invalid_argument);
-  EXPECT_EQ(RefineOptions{}.method, RefineMethod::kSlp);
+  EXPECT_EQ(RefineOptions{}.method, RefineMethod::kAuto);
+  EXPECT_EQ(refineMethodFromString("auto"), RefineMethod::kAuto);
   EXPECT_EQ(RefineOptions{}.max_nodes, 5000);
   EXPECT_EQ(RefineOptions{}.max_depth, 1000);
 }

@@ -8,7 +8,11 @@
 //    g = accumulated depth of the actions taken, h = total depth of penetration
 //    (inadmissible on purpose, §4.2.2), a visited set on quantised positions.
 //  - kDls (Algorithm 4.3): depth-limited depth-first search over the same actions.
-//  - kSlp (default, unpile's own): sequential linear programming over all
+//  - kAuto (default): kDls when it resolves a scene of at most 16 overlapping
+//    pairs within 2 nodes per pair (small detected scenes, where it is several
+//    times faster than building LPs), else kSlp. The result names the method
+//    that answered.
+//  - kSlp (unpile's own): sequential linear programming over all
 //    translations at once. Each pair keeps its current best separating axis, along
 //    which non-penetration is *linear* in the translations; the LP minimises the
 //    total displacement under those constraints and a trust region (see slp.cpp).
@@ -19,14 +23,14 @@
 
 namespace unpile {
 
-enum class RefineMethod { kAStar, kDls, kSlp };
+enum class RefineMethod { kAStar, kDls, kSlp, kAuto };
 
 std::string toString(RefineMethod method);
 // Throws std::invalid_argument for an unknown name.
 RefineMethod refineMethodFromString(const std::string& name);
 
 struct RefineOptions {
-  RefineMethod method = RefineMethod::kSlp;
+  RefineMethod method = RefineMethod::kAuto;
   int max_nodes = 5000;          // visited nodes for A* and DLS (thesis §4.3)
   int max_depth = 1000;          // depth limit of DLS (thesis §4.3)
   double position_quantum = 1e-9;  // m, grid of the visited set (well below kOverlapTolerance)
@@ -38,7 +42,7 @@ struct RefineOptions {
 
 struct RefineResult {
   bool success = false;          // no pair deeper than kOverlapTolerance remains
-  RefineMethod method = RefineMethod::kSlp;
+  RefineMethod method = RefineMethod::kSlp;  // the one that answered (kAuto: kDls or kSlp)
   int nodes = 0;                 // states expanded (A*, DLS) or LPs solved (SLP)
   int settle_lps = 0;            // LPs of the settling step, if asked for
   double seconds = 0.0;
