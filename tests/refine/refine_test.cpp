@@ -363,6 +363,24 @@ TEST(RefineDeterminism, SameInputSameTranslations) {
   }
 }
 
+// The default tries DLS on few overlaps and keeps its answer when it is
+// overlap-free (Figure 4.2: two moves for one pair), else answers with SLP (a
+// noisy 30-box pile has more overlaps than DLS is tried on).
+TEST(RefineAuto, DlsWhereItSucceedsAtOnceElseSlp) {
+  const Scene toy = figure42();
+  const RefineResult automatic = refine(toy), dls = refine(toy, withMethod(RefineMethod::kDls));
+  EXPECT_TRUE(automatic.success);
+  EXPECT_EQ(automatic.method, RefineMethod::kDls);
+  EXPECT_EQ(automatic.translations, dls.translations);
+
+  const Scene pile = noisyPile(30, 1);
+  ASSERT_GT(findOverlaps(pile).size(), 16u);
+  const RefineResult big = refine(pile), slp = refine(pile, withMethod(RefineMethod::kSlp));
+  EXPECT_EQ(big.method, RefineMethod::kSlp);
+  EXPECT_EQ(big.success, slp.success);
+  EXPECT_EQ(big.translations, slp.translations);
+}
+
 TEST(RefineApi, MethodNamesRoundTrip) {
   for (RefineMethod method : kAllMethods) EXPECT_EQ(refineMethodFromString(toString(method)), method);
   EXPECT_THROW(refineMethodFromString("bfs"), std::invalid_argument);
