@@ -35,6 +35,7 @@
 //       --settled-piles=DIR  cache of settled piles (default settled-piles; settling runs once)
 //       --plain-up-to=N      run the plain cascade up to N objects (default 50; it is slow)
 //       --oracle-up-to=N     run the oracle up to N objects (default 100)
+//       --with-1000          also a pile of 1,000 cartons of 0.1-0.2 m
 #include "settled_piles.hpp"
 
 #include <unpile/decision/decision.hpp>
@@ -186,6 +187,7 @@ void BM_Analysis(benchmark::State& state, int type, int n, std::string mode) {
 struct SettledConfig {
   std::string folder = "settled-piles";
   int plain_up_to = 50, oracle_up_to = 100;
+  bool thousand = false;  // also the 1,000 small cartons (slow: see docs/benchmarks.md)
 };
 SettledConfig& settledConfig() {
   static SettledConfig config;
@@ -203,7 +205,7 @@ std::vector<SettledPile> settledPiles() {
   for (auto [name, kind] : {std::pair{"box", PileKind::kBox}, std::pair{"cylinder", PileKind::kCylinder},
                             std::pair{"barrel", PileKind::kBarrel}, std::pair{"mix", PileKind::kMix}})
     for (int n : {10, 25, 50, 75, 100}) piles.push_back({name, kind, n});
-  piles.push_back({"small_box", PileKind::kBox, 1000, {0.10, 0.20}});
+  if (settledConfig().thousand) piles.push_back({"small_box", PileKind::kBox, 1000, {0.10, 0.20}});
   return piles;
 }
 
@@ -445,6 +447,7 @@ int main(int argc, char** argv) {
     if (std::strncmp(argv[i], "--settled-piles=", 16) == 0) settledConfig().folder = argv[i] + 16;
     else if (std::strncmp(argv[i], "--plain-up-to=", 14) == 0) settledConfig().plain_up_to = std::atoi(argv[i] + 14);
     else if (std::strncmp(argv[i], "--oracle-up-to=", 15) == 0) settledConfig().oracle_up_to = std::atoi(argv[i] + 15);
+    else if (std::strcmp(argv[i], "--with-1000") == 0) settledConfig().thousand = true;
     else rest.push_back(argv[i]);
   }
   argc = static_cast<int>(rest.size());

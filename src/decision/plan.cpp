@@ -1,6 +1,7 @@
 #include <unpile/decision/decision.hpp>
 
 #include <algorithm>
+#include <optional>
 #include <string>
 
 namespace unpile {
@@ -33,6 +34,27 @@ std::string idList(const Scene& scene, const std::vector<int>& objects) {
   return s;
 }
 
+// The highest of `candidates` (original indices; dropped as they are tried) whose
+// removal still moves nothing from `rest`, a pile that stands.
+std::optional<int> takeStillSafe(const Scene& rest, const std::vector<int>& original, const StaticsOptions& statics,
+                                 std::vector<int>& candidates) {
+  if (candidates.empty()) return std::nullopt;
+  const std::vector<Contact> contacts = findContacts(rest);
+  EquilibriumSolver solver(rest, contacts, statics);
+  std::vector<int> movable, local;
+  for (int i = 0; i < static_cast<int>(rest.objects.size()); ++i)
+    if (!rest.objects[i].is_static) movable.push_back(i);
+  if (!solver.setReference(movable, std::vector<char>(rest.objects.size(), 0))) return std::nullopt;
+  for (int c : candidates) local.push_back(static_cast<int>(std::find(original.begin(), original.end(), c) - original.begin()));
+  while (!local.empty()) {
+    const int pick = highest(rest, local);
+    std::erase(local, pick);
+    std::erase(candidates, original[pick]);
+    if (fallingAfterRemoval(solver, rest, {pick}).empty()) return original[pick];
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 std::string toString(PlanOutcome outcome) {
@@ -49,6 +71,10 @@ Plan planUnloading(const Scene& scene, const AnalysisOptions& options) {
   std::vector<char> removed(scene.objects.size(), 0);
   StaticsOptions statics = options.support.statics;  // the model of the last analysis
   int in_hand = -1;  // held in place by the second arm (original index), until it can be taken
+  // The safe objects of the last whole analysis of a pile that stood, not yet
+  // taken (original indices). Each is checked again before it is taken, with one
+  // cascade on what is left instead of analysing every removal again.
+  std::vector<int> still_safe;
   while (true) {
     std::vector<int> original;
     const Scene rest = remaining(scene, removed, original);
@@ -92,10 +118,15 @@ Plan planUnloading(const Scene& scene, const AnalysisOptions& options) {
         step.cost = static_cast<int>(fallingAfterRemoval(solver, rest, {pick}).size());  // without the second arm
         step.hold = in_hand;
       }
+    } else if (const std::optional<int> next = takeStillSafe(rest, original, statics, still_safe)) {
+      step.object = *next;
     } else {
       const SceneAnalysis analysis = analyzeScene(rest, options);
       const Decision& decision = analysis.decision;
       statics.side_friction = analysis.support.side_friction;
+      if (analysis.support.equilibrium)
+        for (const ObjectDecision& o : decision.objects)
+          if (o.safe()) still_safe.push_back(original[o.object]);
       if (decision.safest.empty()) {
         plan.outcome = PlanOutcome::kCannotStand;
         plan.note = "what is left cannot stand as given (" + idList(rest, analysis.support.unstable) +
@@ -104,6 +135,7 @@ Plan planUnloading(const Scene& scene, const AnalysisOptions& options) {
       }
       if (analysis.support.supports[decision.safest.front()].empty()) {
         step.object = original[highest(rest, decision.safest)];
+        std::erase(still_safe, step.object);
       } else {
         // Nothing is free: find a removal that is safe while a second arm holds
         // one of the objects it supports.

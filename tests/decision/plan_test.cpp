@@ -166,12 +166,14 @@ TEST(Plan, LeverNeedsAHoldStep) {
 }
 
 // Bridge: plank 0, left 1, middle 0, right 0: the plank first (highest of the
-// cost-0 ones), then the pillars, all cost 0 and equally high, in scene order.
+// cost-0 ones), then the other safe ones of that analysis, each still safe
+// (checked by one cascade): middle and right, equally high, in scene order;
+// then left.
 TEST(Plan, BridgePlankFirst) {
   const SceneDocument doc = readScene(dataPath("bridge_three_pillars.json"));
   const Plan plan = planUnloading(doc.scene);
   expectWellFormed(doc.scene, plan);
-  EXPECT_EQ(order(doc.scene, plan), (Ids{"plank", "left", "middle", "right"}));
+  EXPECT_EQ(order(doc.scene, plan), (Ids{"plank", "middle", "right", "left"}));
   EXPECT_TRUE(unsafeSteps(doc.scene, plan).empty());
 }
 
@@ -185,12 +187,13 @@ TEST(Plan, GrooveTopCylinderFirst) {
 
 // staircase_prop.json: costs A 2, B 1, C 0, D 2 -> C. Then B stands on A and D
 // and is free (cost 0), D is free (B's COM is over A), A is not (B would rest
-// on D alone): B (higher than D). Then A and D, both free, in scene order.
+// on D alone): B (higher than D). Then D, the other safe one of that analysis,
+// still safe once B is gone; then A.
 TEST(Plan, StaircaseWithPropAvoidsTheJointFailure) {
   const SceneDocument doc = readScene(dataPath("staircase_prop.json"));
   const Plan plan = planUnloading(doc.scene);
   expectWellFormed(doc.scene, plan);
-  EXPECT_EQ(order(doc.scene, plan), (Ids{"C", "B", "A", "D"})) << describe(doc.scene, plan);
+  EXPECT_EQ(order(doc.scene, plan), (Ids{"C", "B", "D", "A"})) << describe(doc.scene, plan);
   EXPECT_TRUE(unsafeSteps(doc.scene, plan).empty()) << describe(doc.scene, plan);
 }
 
