@@ -82,7 +82,7 @@ unpile_module(sensing
 # Physics-settled piles, removal ground truth and agreement (Bullet, double build, margin 0).
 unpile_module(simulation
   SOURCES src/simulation/physics_world.cpp src/simulation/generate.cpp src/simulation/oracle.cpp
-          src/simulation/agreement.cpp src/simulation/dataset.cpp
+          src/simulation/agreement.cpp src/simulation/dataset.cpp src/simulation/verify.cpp
   PUBLIC unpile::decision unpile::io
   PRIVATE PkgConfig::BULLET Threads::Threads)
 

@@ -6,6 +6,7 @@
 #include <unpile/decision/decision.hpp>
 #include <unpile/io/scene_io.hpp>
 #include <unpile/refine/refine.hpp>
+#include <unpile/simulation/verify.hpp>
 
 #include <iostream>
 #include <memory>
@@ -21,11 +22,22 @@ Action addAnalyze(CLI::App& app) {
   app.add_option("--out", *out, "write the report here instead of stdout");
   app.add_option("--format", *format, "json (default) or table (objects grouped by cost, like thesis Table 5.5)")
       ->check(CLI::IsMember({"json", "table"}));
+  auto verify = std::make_shared<int>(0);
   addAnalysisOptions(app, *flags);
+  app.add_option("--verify", *verify,
+                 "also simulate the removal of the K best candidates (Bullet, as the oracle does); an object is "
+                 "then safe only if nothing moved (\"verified_moved\" in the report)")
+      ->check(CLI::Range(0, 10000));
   return [=] {
     const SceneDocument doc = readScene(*scene);
     const AnalysisOptions options = resolved(*flags);
-    const SceneAnalysis analysis = analyzeScene(doc.scene, options);
+    SceneAnalysis analysis = analyzeScene(doc.scene, options);
+    if (*verify > 0) {
+      VerifyOptions v;
+      v.candidates = *verify;
+      v.oracle.threads = options.support.threads;
+      verifyRemovals(doc.scene, analysis, v);
+    }
     if (*format == "table") writeText(costTable(doc, analysis), *out);
     else writeJson(analysisJson(doc, analysis), *out);
     return 0;

@@ -89,6 +89,7 @@ nlohmann::json analysisJson(const SceneDocument& doc, const SceneAnalysis& a) {
                              {"safe", o.safe()},
                              {"determined", o.determined}};
     if (!o.determined) object["undetermined_because"] = undeterminedReason(scene, a, o.object);
+    if (o.verified_moved) object["verified_moved"] = idsJson(scene, *o.verified_moved);
     objects.push_back(object);
   }
   return {{"equilibrium", a.support.equilibrium},
@@ -130,6 +131,11 @@ std::string costTable(const SceneDocument& doc, const SceneAnalysis& a) {
   }
   if (a.support.side_friction_automatic)
     out << "friction across vertical contacts was allowed: the pile cannot stand as given without it\n";
+  for (const ObjectDecision& o : a.decision.objects)
+    if (o.verified_moved)
+      out << "removal of " << doc.scene.objects[o.object].id << " simulated: "
+          << (o.verified_moved->empty() ? std::string("nothing moved") : "moved " + idList(doc.scene, *o.verified_moved))
+          << "\n";
   return out.str();
 }
 

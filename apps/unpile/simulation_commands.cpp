@@ -10,6 +10,7 @@
 #include <unpile/simulation/dataset.hpp>
 #include <unpile/simulation/generate.hpp>
 #include <unpile/simulation/oracle.hpp>
+#include <unpile/simulation/verify.hpp>
 
 #include <chrono>
 #include <cstdio>
@@ -184,13 +185,18 @@ OracleResult oracleOf(const std::string& path, const SceneDocument& doc, const O
 }
 
 PileAgreement agreeOne(const std::string& path, const AnalysisOptions& analysis, const OracleOptions& oracle,
-                       const std::string& oracle_dir = "") {
+                       const std::string& oracle_dir = "", int verify = 0) {
   const SceneDocument doc = readScene(path);
   AnalysisOptions local = analysis, cascade = analysis;
   local.support.analysis = SupportAnalysis::kLocal;
   cascade.support.analysis = SupportAnalysis::kCascade;
-  const SceneAnalysis a_local = analyzeScene(doc.scene, local);
-  const SceneAnalysis a_cascade = analyzeScene(doc.scene, cascade);
+  SceneAnalysis a_local = analyzeScene(doc.scene, local);
+  SceneAnalysis a_cascade = analyzeScene(doc.scene, cascade);
+  if (verify > 0) {
+    const VerifyOptions v{verify, oracle};
+    verifyRemovals(doc.scene, a_local, v);
+    verifyRemovals(doc.scene, a_cascade, v);
+  }
   const OracleResult truth = oracleOf(path, doc, oracle, oracle_dir);
   return comparePile(path, generationKind(doc), doc.scene, a_local, a_cascade, truth, oracle);
 }
@@ -418,6 +424,11 @@ Action addAgree(CLI::App& app) {
       ->check(CLI::IsMember({"json", "table"}));
   app.add_flag("--merge", *merge, "the inputs are agree reports (JSON): combine them without simulating");
   auto oracle_dir = std::make_shared<std::string>();
+  auto verify = std::make_shared<int>(0);
+  app.add_option("--verify", *verify,
+                 "verify the K best candidates of each analysis by simulation, as `analyze --verify K` does "
+                 "(the oracle's own simulator: an upper bound of what verifying buys)")
+      ->check(CLI::Range(0, 10000));
   app.add_option("--oracle-dir", *oracle_dir,
                  "reuse the oracle reports in this folder (PILE.oracle.json, as `unpile oracle` writes them) and "
                  "write there the ones that are missing: judging another analysis then simulates nothing");
@@ -445,7 +456,7 @@ Action addAgree(CLI::App& app) {
       ProgressBar bar(flags->progress, "piles");
       for (size_t k = 0; k < scenes.size(); ++k) {
         bar.update(static_cast<long>(k), static_cast<long>(scenes.size()), scenes[k]);
-        piles.push_back(agreeOne(scenes[k], resolved(*analysis), o, *oracle_dir));
+        piles.push_back(agreeOne(scenes[k], resolved(*analysis), o, *oracle_dir, *verify));
       }
       bar.update(static_cast<long>(scenes.size()), static_cast<long>(scenes.size()));
       bar.finish();

@@ -7,17 +7,26 @@ namespace unpile {
 
 Decision decide(const Scene& scene, const SupportReport& report) {
   Decision d;
-  int least = INT_MAX;
   for (int i = 0; i < static_cast<int>(scene.objects.size()); ++i) {
     if (scene.objects[i].is_static) continue;
     const bool determined = !std::binary_search(report.undetermined.begin(), report.undetermined.end(), i);
-    ObjectDecision o{i, report.supports[i], static_cast<int>(report.supports[i].size()), determined};
-    if (determined) least = std::min(least, o.cost);
-    d.objects.push_back(std::move(o));
+    d.objects.push_back({i, report.supports[i], static_cast<int>(report.supports[i].size()), determined, {}});
   }
-  for (const ObjectDecision& o : d.objects)
-    if (o.determined && o.cost == least) d.safest.push_back(o.object);
+  d.safest = safestOf(d.objects);
   return d;
+}
+
+std::vector<int> safestOf(const std::vector<ObjectDecision>& objects) {
+  auto eligible = [](const ObjectDecision& o) {
+    return o.determined && (!o.verified_moved || o.verified_moved->empty());
+  };
+  int least = INT_MAX;
+  for (const ObjectDecision& o : objects)
+    if (eligible(o)) least = std::min(least, o.cost);
+  std::vector<int> safest;
+  for (const ObjectDecision& o : objects)
+    if (eligible(o) && o.cost == least) safest.push_back(o.object);
+  return safest;
 }
 
 SceneAnalysis analyzeScene(const Scene& scene, const AnalysisOptions& options) {

@@ -88,8 +88,15 @@ OracleResult runOracle(const Scene& scene, const OracleOptions& o) {
     throw std::invalid_argument("oracle: duration, sample interval and thresholds must be positive");
   const Runner runner(scene, o);
   std::vector<int> tasks = {-1};
-  for (size_t i = 0; i < scene.objects.size(); ++i)
-    if (!scene.objects[i].is_static) tasks.push_back(static_cast<int>(i));
+  for (int i : o.removals)
+    if (i < 0 || i >= static_cast<int>(scene.objects.size()) || scene.objects[i].is_static)
+      throw std::invalid_argument("oracle: removal " + std::to_string(i) + " is not a movable object");
+  if (o.removals.empty()) {
+    for (size_t i = 0; i < scene.objects.size(); ++i)
+      if (!scene.objects[i].is_static) tasks.push_back(static_cast<int>(i));
+  } else {
+    tasks.insert(tasks.end(), o.removals.begin(), o.removals.end());
+  }
 
   std::vector<Trace> traces(tasks.size());
   std::atomic<size_t> next{0};

@@ -114,6 +114,14 @@ void standAsGiven(EquilibriumSolver& solver, const Scene& scene, SupportReport& 
   if (report.equilibrium) return;
   // Who cannot: a cascade that starts from nothing removed, seeded by everything.
   std::vector<int> falling = solver.leastResidualFailures(movable, std::vector<char>(n, 0));
+  {  // the pile less those, as the reference of the cascade that follows, when it stands
+    std::vector<char> gone(n, 0);
+    for (int u : falling) gone[u] = 1;
+    std::vector<int> rest;
+    for (int i : movable)
+      if (!gone[i]) rest.push_back(i);
+    solver.setReference(rest, gone);
+  }
   std::vector<int> more = fallingAfterRemoval(solver, scene, falling);
   falling.insert(falling.end(), more.begin(), more.end());
   std::sort(falling.begin(), falling.end());

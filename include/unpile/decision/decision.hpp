@@ -17,7 +17,11 @@ struct ObjectDecision {
   // False when the pile cannot stand as given and this object is one that cannot,
   // or touches one (SupportReport::undetermined): its cost is not evidence.
   bool determined = true;
-  bool safe() const { return determined && cost == 0; }  // shown to move nothing when removed
+  // When the removal was also simulated (verifyRemovals): the objects that moved.
+  std::optional<std::vector<int>> verified_moved;
+  bool safe() const {  // shown to move nothing when removed (and, when simulated, nothing moved)
+    return determined && cost == 0 && (!verified_moved || verified_moved->empty());
+  }
 };
 
 struct Decision {
@@ -26,6 +30,10 @@ struct Decision {
 };
 
 Decision decide(const Scene& scene, const SupportReport& report);
+
+// The determined objects of least cost, leaving out those whose simulated
+// removal moved something (Decision::safest).
+std::vector<int> safestOf(const std::vector<ObjectDecision>& objects);
 
 struct AnalysisOptions {
   ContactOptions contacts;

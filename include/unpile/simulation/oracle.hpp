@@ -37,6 +37,7 @@ struct OracleOptions {
   double min_time = 0.25;               // s, never stop before
   RestThresholds rest{0.01, 3.0, 0.25};
   PhysicsOptions physics;
+  std::vector<int> removals;  // only these objects' removals (scene indices); empty: every movable object
   int threads = 0;          // worlds run in parallel; 0: all hardware threads
   bool reuse_world = true;  // false: build a new world for every run (for testing reuse)
   // Called after each finished run (control included), from any thread, serialised.
@@ -57,7 +58,7 @@ struct RemovalOutcome {
 };
 
 struct OracleResult {
-  std::vector<RemovalOutcome> removals;  // movable objects in scene order
+  std::vector<RemovalOutcome> removals;  // movable objects in scene order (or OracleOptions::removals' order)
   // The control run against the poses it started from: objects that strayed
   // beyond the thresholds by the end (a pile that was not at rest).
   std::vector<int> control_moved;
