@@ -96,8 +96,6 @@ std::vector<int> fallingAfterRemoval(const EquilibriumSolver& solver, const Scen
 
 namespace {
 
-// Does the pile as given stand? Fills the report's equilibrium and unstable
-// objects, and sets the solver's reference: the pile, less what cannot stand.
 std::vector<int> movableObjects(const Scene& scene) {
   std::vector<int> movable;
   for (int i = 0; i < static_cast<int>(scene.objects.size()); ++i)
@@ -105,37 +103,33 @@ std::vector<int> movableObjects(const Scene& scene) {
   return movable;
 }
 
-void standAsGiven(EquilibriumSolver& solver, const Scene& scene, SupportReport& report) {
+// The pile as given cannot stand: who cannot (a cascade that starts from the
+// least-residual failures of the whole pile), who is undetermined, and the
+// solver's reference set to the pile less what cannot stand.
+void findUnstable(EquilibriumSolver& solver, const Scene& scene, SupportReport& report) {
   const int n = static_cast<int>(scene.objects.size());
   const std::vector<int> movable = movableObjects(scene);
-  report.equilibrium = solver.setReference(movable, std::vector<char>(n, 0));
-  report.unstable.clear();
-  report.undetermined.clear();
-  if (report.equilibrium) return;
-  // Who cannot: a cascade that starts from nothing removed, seeded by everything.
-  std::vector<int> falling = solver.leastResidualFailures(movable, std::vector<char>(n, 0));
-  {  // the pile less those, as the reference of the cascade that follows, when it stands
-    std::vector<char> gone(n, 0);
-    for (int u : falling) gone[u] = 1;
-    std::vector<int> rest;
+  auto rest = [&](const std::vector<char>& gone) {
+    std::vector<int> left;
     for (int i : movable)
-      if (!gone[i]) rest.push_back(i);
-    solver.setReference(rest, gone);
-  }
+      if (!gone[i]) left.push_back(i);
+    return left;
+  };
+  std::vector<int> falling = solver.leastResidualFailures(movable, std::vector<char>(n, 0));
+  std::vector<char> removed(n, 0);
+  for (int u : falling) removed[u] = 1;
+  solver.setReference(rest(removed), removed);  // when it stands, the cascade below starts from it
   std::vector<int> more = fallingAfterRemoval(solver, scene, falling);
   falling.insert(falling.end(), more.begin(), more.end());
   std::sort(falling.begin(), falling.end());
   report.unstable = falling;
-  std::vector<char> removed(n, 0), undetermined(n, 0);
+  std::vector<char> undetermined(n, 0);
   for (int u : falling) removed[u] = undetermined[u] = 1;
   for (int u : falling)
     for (int x : neighbours(solver, scene, u)) undetermined[x] = 1;
   for (int i = 0; i < n; ++i)
     if (undetermined[i]) report.undetermined.push_back(i);
-  std::vector<int> rest;
-  for (int i : movable)
-    if (!removed[i]) rest.push_back(i);
-  solver.setReference(rest, removed);
+  solver.setReference(rest(removed), removed);
 }
 
 }  // namespace
@@ -145,12 +139,17 @@ SupportReport analyzeSupport(const Scene& scene, const std::vector<Contact>& con
   SupportReport report;
   StaticsOptions statics = options.statics;
   auto solver = std::make_unique<EquilibriumSolver>(scene, contacts, statics);
-  if (options.side_friction_when_needed && !statics.side_friction && !solver->setReference(movableObjects(scene), std::vector<char>(n, 0))) {
+  // Does the pile as given stand? Every movable object, jointly; its solution is
+  // the reference of the regional certificates.
+  const std::vector<char> nothing(n, 0);
+  report.equilibrium = solver->setReference(movableObjects(scene), nothing);
+  if (!report.equilibrium && options.side_friction_when_needed && !statics.side_friction) {
     statics.side_friction = true;
     solver = std::make_unique<EquilibriumSolver>(scene, contacts, statics);
     report.side_friction_automatic = true;
+    report.equilibrium = solver->setReference(movableObjects(scene), nothing);
   }
-  standAsGiven(*solver, scene, report);
+  if (!report.equilibrium) findUnstable(*solver, scene, report);
   report.side_friction = statics.side_friction;
   report.act = actRelations(contacts, statics);
 

@@ -130,7 +130,7 @@ class EquilibriumSolver {
   StaticsOptions options_;
   std::vector<std::vector<int>> contacts_of_;
   std::vector<Vec3List> generators_;     // per contact, force directions on object a
-  std::shared_ptr<Memo> memo_;           // shared by copies: answers depend on scene and contacts only
+  std::shared_ptr<Memo> memo_;  // shared by copies (nearest failures also depend on the reference: set it first)
   std::shared_ptr<const Reference> reference_;
 };
 
