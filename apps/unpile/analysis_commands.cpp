@@ -1,6 +1,7 @@
 // analyze, plan and run: support analysis and decision (thesis §5.2, §5.4).
 #include "analysis_options.hpp"
 #include "commands.hpp"
+#include "progress_bar.hpp"
 #include "reports.hpp"
 
 #include <unpile/decision/decision.hpp>
@@ -23,15 +24,20 @@ Action addAnalyze(CLI::App& app) {
   app.add_option("--format", *format, "json (default) or table (objects grouped by cost, like thesis Table 5.5)")
       ->check(CLI::IsMember({"json", "table"}));
   auto verify = std::make_shared<int>(0);
+  auto progress = std::make_shared<bool>(false);
   addAnalysisOptions(app, *flags);
+  app.add_flag("--progress", *progress, "show a progress bar on stderr even when it is not a terminal");
   app.add_option("--verify", *verify,
                  "also simulate the removal of the K best candidates (Bullet, as the oracle does); an object is "
                  "then safe only if nothing moved (\"verified_moved\" in the report)")
       ->check(CLI::Range(0, 10000));
   return [=] {
     const SceneDocument doc = readScene(*scene);
-    const AnalysisOptions options = resolved(*flags);
+    AnalysisOptions options = resolved(*flags);
+    ProgressBar bar(*progress, "removals");
+    options.support.progress = [&](int done, int total) { bar.update(done, total); };
     SceneAnalysis analysis = analyzeScene(doc.scene, options);
+    bar.finish();
     if (*verify > 0) {
       VerifyOptions v;
       v.candidates = *verify;

@@ -29,6 +29,18 @@ std::string format(const char* fmt, auto... args) {
   return buffer;
 }
 
+// Which model answered, and what cannot stand as given (tables and summaries).
+std::string standingNotes(const Scene& scene, const SceneAnalysis& a) {
+  std::string s;
+  if (a.support.side_friction_automatic)
+    s += "friction across vertical contacts allowed: the pile cannot stand as given without it\n";
+  if (!a.support.equilibrium) {
+    s += "pile cannot be at rest as given: " + idList(scene, a.support.unstable) + "\n";
+    s += "undetermined (not at rest, or touching what is not): " + idList(scene, a.support.undetermined) + "\n";
+  }
+  return s;
+}
+
 // Why an object's removal answer is not evidence (SupportReport::undetermined).
 std::string undeterminedReason(const Scene& scene, const SceneAnalysis& a, int object) {
   const std::vector<int>& unstable = a.support.unstable;
@@ -124,13 +136,7 @@ std::string costTable(const SceneDocument& doc, const SceneAnalysis& a) {
   std::ostringstream out;
   out << "cost  objects\n";
   for (const auto& [cost, objects] : by_cost) out << format("%4d  ", cost) << idList(doc.scene, objects) << "\n";
-  if (!a.support.equilibrium) {
-    out << "not at rest as given: " << idList(doc.scene, a.support.unstable) << "\n";
-    out << "undetermined (not at rest, or touching what is not): " << idList(doc.scene, a.support.undetermined)
-        << "\n";
-  }
-  if (a.support.side_friction_automatic)
-    out << "friction across vertical contacts was allowed: the pile cannot stand as given without it\n";
+  out << standingNotes(doc.scene, a);
   for (const ObjectDecision& o : a.decision.objects)
     if (o.verified_moved)
       out << "removal of " << doc.scene.objects[o.object].id << " simulated: "
@@ -158,12 +164,7 @@ std::string runSummary(const SceneDocument& doc, const RefineResult& refined, co
               static_cast<int>(a.contacts.size()), types[ContactType::kFaceFace], types[ContactType::kEdgeFace],
               types[ContactType::kVertexFace], types[ContactType::kEdgeEdge], static_cast<int>(a.support.act.size()),
               static_cast<int>(a.support.support.size()));
-  if (a.support.side_friction_automatic)
-    s += "friction across vertical contacts allowed: the pile cannot stand as given without it\n";
-  if (!a.support.equilibrium) {
-    s += "pile cannot be at rest as given: " + idList(consistent, a.support.unstable) + "\n";
-    s += "undetermined (not at rest, or touching what is not): " + idList(consistent, a.support.undetermined) + "\n";
-  }
+  s += standingNotes(consistent, a);
   s += "safest to remove first: " +
        (a.decision.safest.empty() ? std::string("none can be shown safe") : idList(consistent, a.decision.safest)) +
        "\n";

@@ -2,6 +2,7 @@
 // simulation, and the agreement of the analysis with it (thesis §4.3.1, §5.5).
 #include "analysis_options.hpp"
 #include "commands.hpp"
+#include "progress_bar.hpp"
 
 #include <unpile/core/error.hpp>
 #include <unpile/decision/decision.hpp>
@@ -12,50 +13,14 @@
 #include <unpile/simulation/oracle.hpp>
 #include <unpile/simulation/verify.hpp>
 
-#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <memory>
-#include <unistd.h>
 
 namespace unpile::cli {
 namespace {
-
-// A one-line progress bar on stderr, drawn only when stderr is a terminal or
-// --progress asks for it; redrawn at most every 0.2 s.
-class ProgressBar {
- public:
-  ProgressBar(bool forced, std::string label) : enabled_(forced || ::isatty(2)), label_(std::move(label)) {}
-  ~ProgressBar() { finish(); }
-  void update(long done, long total, const std::string& note = "") {
-    if (!enabled_ || total <= 0) return;
-    const auto now = std::chrono::steady_clock::now();
-    if (drawn_ && done == last_done_ && now - last_ < std::chrono::milliseconds(200)) return;
-    if (drawn_ && done < total && now - last_ < std::chrono::milliseconds(50)) return;
-    last_ = now;
-    last_done_ = done;
-    drawn_ = true;
-    constexpr int kWidth = 30;
-    const int filled = static_cast<int>(kWidth * done / total);
-    std::string bar(filled, '#');
-    bar += std::string(kWidth - filled, '.');
-    std::fprintf(stderr, "\r%s [%s] %ld/%ld %s\033[K", label_.c_str(), bar.c_str(), done, total, note.c_str());
-    std::fflush(stderr);
-  }
-  void finish() {
-    if (enabled_ && drawn_) std::fputc('\n', stderr);
-    drawn_ = false;
-  }
-
- private:
-  bool enabled_;
-  std::string label_;
-  bool drawn_ = false;
-  long last_done_ = -1;
-  std::chrono::steady_clock::time_point last_;
-};
 
 [[noreturn]] void badOption(const std::string& option, const std::string& problem) {
   throw InputError("unpile", "", option, problem);
@@ -261,12 +226,13 @@ Action addGenerate(CLI::App& app) {
   app.add_option("--contact-normal", *contact_normal,
                  "contact normals: sat (default: unpile's exact SAT), gjk-epa or bullet-sat (Bullet's; slow)")
       ->check(CLI::IsMember({"sat", "gjk-epa", "bullet-sat"}));
-  app.add_option("--rest-speed", opts->rest.linear_speed, "at rest below this speed, m/s (default 0.01)")
+  app.add_option("--rest-speed", opts->rest.linear_speed,
+                 "at rest when no object moved faster than this on average, m/s (default 0.01)")
       ->check(CLI::PositiveNumber);
   app.add_option("--rest-angular-deg", opts->rest.angular_speed_deg,
-                 "... and below this angular speed, deg/s (default 3)")
+                 "... nor turned faster than this, deg/s (default 3)")
       ->check(CLI::PositiveNumber);
-  app.add_option("--rest-time", opts->rest.hold_time, "... for this long, s (default 0.5)")
+  app.add_option("--rest-time", opts->rest.hold_time, "... over the last this many seconds (default 0.5)")
       ->check(CLI::NonNegativeNumber);
   app.add_option("--settle-time", opts->settle_time,
                  "longest final settling, s; a pile not at rest by then is reported as not settled (default 30)")

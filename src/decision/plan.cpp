@@ -36,16 +36,17 @@ std::string idList(const Scene& scene, const std::vector<int>& objects) {
 
 // The highest of `candidates` (original indices; dropped as they are tried) whose
 // removal still moves nothing from `rest`, a pile that stands.
-std::optional<int> takeStillSafe(const Scene& rest, const std::vector<int>& original, const StaticsOptions& statics,
-                                 std::vector<int>& candidates) {
+std::optional<int> takeStillSafe(const Scene& rest, const std::vector<int>& original, const AnalysisOptions& options,
+                                 const StaticsOptions& statics, std::vector<int>& candidates) {
   if (candidates.empty()) return std::nullopt;
-  const std::vector<Contact> contacts = findContacts(rest);
+  const std::vector<Contact> contacts = findContacts(rest, options.contacts);
   EquilibriumSolver solver(rest, contacts, statics);
   std::vector<int> movable, local;
   for (int i = 0; i < static_cast<int>(rest.objects.size()); ++i)
     if (!rest.objects[i].is_static) movable.push_back(i);
   if (!solver.setReference(movable, std::vector<char>(rest.objects.size(), 0))) return std::nullopt;
-  for (int c : candidates) local.push_back(static_cast<int>(std::find(original.begin(), original.end(), c) - original.begin()));
+  for (int c : candidates)
+    local.push_back(static_cast<int>(std::find(original.begin(), original.end(), c) - original.begin()));
   while (!local.empty()) {
     const int pick = highest(rest, local);
     std::erase(local, pick);
@@ -118,7 +119,7 @@ Plan planUnloading(const Scene& scene, const AnalysisOptions& options) {
         step.cost = static_cast<int>(fallingAfterRemoval(solver, rest, {pick}).size());  // without the second arm
         step.hold = in_hand;
       }
-    } else if (const std::optional<int> next = takeStillSafe(rest, original, statics, still_safe)) {
+    } else if (const std::optional<int> next = takeStillSafe(rest, original, options, statics, still_safe)) {
       step.object = *next;
     } else {
       const SceneAnalysis analysis = analyzeScene(rest, options);

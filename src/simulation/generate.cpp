@@ -191,15 +191,15 @@ class Generator {
         if (waited) throw std::runtime_error("the pile does not fit: " + std::to_string(dropped_) + " of " +
                                              std::to_string(o_.objects) + " objects dropped below the ceiling");
         waited = true;
-        simulate(o_.batch_rest, o_.batch_time);
+        simulate(RestMonitor(o_.batch_rest), o_.batch_time);
         continue;
       }
       waited = false;
       ++stats_.batches;
-      simulate(o_.batch_rest, o_.batch_time);
+      simulate(RestMonitor(o_.batch_rest), o_.batch_time);
     }
     if (door_ >= 0) world_->remove(door_);
-    stats_.settled = simulate(o_.rest, o_.settle_time);
+    stats_.settled = simulate(WindowRestMonitor(o_.rest), o_.settle_time);
     return finish();
   }
 
@@ -359,9 +359,12 @@ class Generator {
     }
   }
 
-  // Steps the world until `rest` holds or `limit` seconds pass; true when at rest.
-  bool simulate(const RestThresholds& rest, double limit) {
-    RestMonitor monitor(rest);
+  // Steps the world until `monitor` says it is at rest or `limit` seconds pass;
+  // true when at rest. Batches wait for low speeds (RestMonitor); the final
+  // settling for no motion over the hold time (WindowRestMonitor), which contact
+  // jitter does not defeat.
+  template <typename Monitor>
+  bool simulate(Monitor monitor, double limit) {
     const long max_steps = std::lround(limit / o_.physics.time_step);
     for (long k = 0; k < max_steps; ++k) {
       world_->step();

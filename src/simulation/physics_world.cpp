@@ -454,4 +454,31 @@ void RestMonitor::update(const PhysicsWorld& world) {
   quiet_ = quiet ? quiet_ + world.options().time_step : 0.0;
 }
 
+void WindowRestMonitor::update(const PhysicsWorld& world) {
+  constexpr double kSample = 0.05;  // s
+  const double now = world.time();
+  if (now + 1e-12 < next_sample_) return;
+  next_sample_ = now + kSample;
+  Snapshot snap{now, {}, {}};
+  for (int i = 0; i < world.objectCount(); ++i) {
+    snap.present.push_back(world.isPresent(i));
+    snap.poses.push_back(snap.present.back() ? world.pose(i) : Isometry3::Identity());
+  }
+  // Keep the newest snapshot at or before the window's start, and all after it.
+  while (window_.size() > 1 && window_[1].time <= now - thresholds_.hold_time + 1e-9) window_.pop_front();
+  const double max_move = thresholds_.linear_speed * thresholds_.hold_time;
+  const double max_turn = thresholds_.angular_speed_deg * std::numbers::pi / 180.0 * thresholds_.hold_time;
+  at_rest_ = !window_.empty() && window_.front().time <= now - thresholds_.hold_time + 1e-9;
+  for (const Snapshot& old : window_) {
+    if (!at_rest_) break;
+    for (size_t i = 0; i < snap.poses.size() && at_rest_; ++i) {
+      if (!snap.present[i] || i >= old.present.size() || !old.present[i]) continue;
+      const Eigen::AngleAxisd turn(old.poses[i].linear().transpose() * snap.poses[i].linear());
+      at_rest_ = (snap.poses[i].translation() - old.poses[i].translation()).norm() <= max_move &&
+                 std::abs(turn.angle()) <= max_turn;
+    }
+  }
+  window_.push_back(std::move(snap));
+}
+
 }  // namespace unpile

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <memory>
+#include <mutex>
 #include <set>
 #include <thread>
 
@@ -161,6 +162,8 @@ SupportReport analyzeSupport(const Scene& scene, const std::vector<Contact>& con
 
   std::vector<std::vector<int>> falls(n);      // per removed object
   std::vector<std::vector<int>> direct(n);     // neighbours that fail with it alone gone, others held
+  std::mutex progress_mutex;
+  int done = 0;
   parallelFor(static_cast<int>(candidates.size()), options.threads, [&](int k) {
     const int z = candidates[k];
     std::vector<char> removed(n, 0);
@@ -172,6 +175,10 @@ SupportReport analyzeSupport(const Scene& scene, const std::vector<Contact>& con
       std::vector<int> gone = report.unstable;
       gone.push_back(z);
       falls[z] = fallingAfterRemoval(*solver, scene, gone);
+    }
+    if (options.progress) {
+      const std::lock_guard<std::mutex> lock(progress_mutex);
+      options.progress(++done, static_cast<int>(candidates.size()));
     }
   });
 

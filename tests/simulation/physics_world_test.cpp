@@ -183,5 +183,41 @@ TEST(RestMonitor, NeedsTheHoldTime) {
   EXPECT_LT(world.time(), 1.5);
 }
 
+// Displacement over the window: the same fall is at rest once the box has not
+// moved for 0.5 s; a box sliding down a 30-degree ramp with little friction
+// never is.
+TEST(WindowRestMonitor, NeedsTheHoldTimeWithoutMotion) {
+  Scene scene;
+  scene.objects = {box("floor", {4, 4, 0.1}, {0, 0, -0.05}, true), box("B", {0.4, 0.4, 0.4}, {0, 0, 0.5})};
+  PhysicsWorld world(scene, materials(scene));
+  world.reset();
+  WindowRestMonitor monitor(RestThresholds{0.01, 3.0, 0.5});
+  while (!monitor.atRest() && world.time() < 10.0) {
+    world.step();
+    monitor.update(world);
+  }
+  EXPECT_TRUE(monitor.atRest());
+  EXPECT_GT(world.time(), 0.7);
+  EXPECT_LT(world.time(), 1.5);
+
+  Scene ramp;
+  SceneObject slope = box("ramp", {6, 2, 0.1}, {0, 0, 0}, true);
+  slope.X_WO.linear() = Eigen::AngleAxisd(std::numbers::pi / 6, Vec3::UnitY()).toRotationMatrix();
+  SceneObject block = box("B", {0.3, 0.3, 0.3}, {0, 0, 0}, false);
+  block.X_WO.linear() = slope.X_WO.linear();
+  block.X_WO.translation() = slope.X_WO.linear() * Vec3(0, 0, 0.2);
+  for (SceneObject* o : {&slope, &block}) o->friction = 0.05;
+  ramp.objects = {slope, block};
+  PhysicsWorld sliding(ramp, materials(ramp));
+  sliding.reset();
+  WindowRestMonitor never(RestThresholds{0.01, 3.0, 0.5});
+  while (sliding.time() < 1.5) {
+    sliding.step();
+    never.update(sliding);
+    EXPECT_FALSE(never.atRest()) << "at t = " << sliding.time();
+    if (never.atRest()) break;
+  }
+}
+
 }  // namespace
 }  // namespace unpile

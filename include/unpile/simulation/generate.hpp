@@ -18,8 +18,10 @@
 //  3. In the container the door (x = 0) is closed by a temporary wall while
 //     the pile is dropped and opened for the final settling, as when a loaded
 //     container is opened; what falls out lands on the `ground` in front of it.
-//  4. Final settling until `rest` holds (every object slower than 1 cm/s and
-//     3 deg/s for 0.5 s by default), or `settle_time` runs out: then the pile is
+//  4. Final settling until `rest` holds, as displacement over the hold time (no
+//     object moved more than 1 cm/s x 0.5 s = 5 mm or turned more than
+//     3 deg/s x 0.5 s = 1.5 deg in the last 0.5 s by default; WindowRestMonitor),
+//     or `settle_time` runs out: then the pile is
 //     reported as not settled. Objects that fall off the world are dropped from
 //     the scene and listed as lost.
 // The written scene has the settled poses, each object's true mass and friction

@@ -34,6 +34,7 @@
 // at once; separate worlds may run in parallel.
 #include <unpile/scene/scene.hpp>
 
+#include <deque>
 #include <memory>
 #include <string>
 #include <vector>
@@ -131,6 +132,30 @@ class RestMonitor {
  private:
   RestThresholds thresholds_;
   double quiet_ = 0.0;
+};
+
+// At rest when, over the last `hold_time`, no present body's centre of mass
+// moved more than linear_speed * hold_time and none turned more than
+// angular_speed_deg * hold_time (5 mm and 1.5 deg with the defaults). Measured as
+// displacement over the window, so contact jitter, speeds that cross the
+// thresholds for single steps, does not count as motion; a slow creep does.
+class WindowRestMonitor {
+ public:
+  explicit WindowRestMonitor(const RestThresholds& thresholds = {}) : thresholds_(thresholds) {}
+  // Call after every step; poses are sampled every 0.05 s.
+  void update(const PhysicsWorld& world);
+  bool atRest() const { return at_rest_; }
+
+ private:
+  struct Snapshot {
+    double time = 0.0;
+    std::vector<Isometry3> poses;  // per object; present ones only are compared
+    std::vector<char> present;
+  };
+  RestThresholds thresholds_;
+  std::deque<Snapshot> window_;
+  double next_sample_ = 0.0;
+  bool at_rest_ = false;
 };
 
 }  // namespace unpile

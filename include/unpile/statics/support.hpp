@@ -3,6 +3,7 @@
 // makes X lose its motionless state, directly or through others.
 #include <unpile/statics/equilibrium.hpp>
 
+#include <functional>
 #include <vector>
 
 namespace unpile {
@@ -25,6 +26,8 @@ struct SupportOptions {
   // answered. Off: the thesis' model as set, whatever the outcome.
   bool side_friction_when_needed = true;
   int threads = 0;  // removals analysed in parallel; 0: all hardware threads
+  // Called after each analysed removal, from any thread, serialised.
+  std::function<void(int done, int total)> progress;
 };
 
 struct SupportRelation {
