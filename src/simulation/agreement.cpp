@@ -346,12 +346,14 @@ std::string agreementTable(const std::vector<PileAgreement>& piles, int max_list
   matrices(out, "per removal", total.removal, "unsafe", "safe");
   matrices(out, "per ordered pair (Z, X): SUPP(Z, X) vs X moved when Z was removed", total.pair, "yes", "no");
 
-  out << "by kind and size          removal accuracy    pair precision     pair recall\n";
+  out << "by kind and size          removal accuracy    removal recall    pair precision     pair recall\n";
   out << pad("kind", 10, false) << pad("size", 7, false) << pad("piles", 6) << pad("local", 9) << pad("cascade", 9)
-      << pad("local", 10) << pad("cascade", 9) << pad("local", 9) << pad("cascade", 9) << "\n";
+      << pad("local", 9) << pad("cascade", 9) << pad("local", 10) << pad("cascade", 9) << pad("local", 9)
+      << pad("cascade", 9) << "\n";
   for (const auto& [key, t] : groups)
     out << pad(key.first, 10, false) << pad(key.second, 7, false) << pad(std::to_string(t.piles), 6)
         << pad(fixed(t.removal[0].accuracy()), 9) << pad(fixed(t.removal[1].accuracy()), 9)
+        << pad(fixed(t.removal[0].recall()), 9) << pad(fixed(t.removal[1].recall()), 9)
         << pad(fixed(t.pair[0].precision()), 10) << pad(fixed(t.pair[1].precision()), 9)
         << pad(fixed(t.pair[0].recall()), 9) << pad(fixed(t.pair[1].recall()), 9) << "\n";
   out << "\n";
