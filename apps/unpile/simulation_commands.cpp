@@ -76,6 +76,12 @@ void addOracleOptions(CLI::App& app, OracleFlags& f) {
   app.add_option("--rotation-threshold-deg", o.rotation_threshold_deg,
                  "... or it turned more than this against the control run, degrees (default 5)")
       ->check(CLI::PositiveNumber);
+  app.add_option("--runs", o.runs,
+                 "majority vote over this many runs, each after the first from poses perturbed by up to "
+                 "--perturbation (default 1: one run)")
+      ->check(CLI::Range(1, 99));
+  app.add_option("--perturbation", o.perturbation, "largest pose perturbation of the extra runs, m and rad (default 1e-4)")
+      ->check(CLI::Range(0.0, 0.01));
   app.add_option("--sample-interval", o.sample_interval, "poses are compared every this many seconds (default 0.05)")
       ->check(CLI::PositiveNumber);
   app.add_flag("--full-duration", f.full_duration,

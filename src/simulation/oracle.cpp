@@ -1,4 +1,5 @@
 #include <unpile/simulation/oracle.hpp>
+#include <unpile/simulation/random.hpp>
 
 #include <algorithm>
 #include <atomic>
@@ -80,12 +81,8 @@ class Runner {
   long sample_steps_ = 1, samples_ = 1, min_samples_ = 0;
 };
 
-}  // namespace
-
-OracleResult runOracle(const Scene& scene, const OracleOptions& o) {
-  if (!(o.duration > 0.0) || !(o.sample_interval > 0.0) || !(o.translation_threshold > 0.0) ||
-      !(o.rotation_threshold_deg > 0.0) || o.min_time < 0.0)
-    throw std::invalid_argument("oracle: duration, sample interval and thresholds must be positive");
+// One run of every removal (and the control) from the scene's poses.
+OracleResult runOnce(const Scene& scene, const OracleOptions& o) {
   const Runner runner(scene, o);
   std::vector<int> tasks = {-1};
   for (int i : o.removals)
@@ -166,6 +163,80 @@ OracleResult runOracle(const Scene& scene, const OracleOptions& o) {
   return result;
 }
 
+// The scene with every movable object moved and turned by up to `size` (m, rad).
+Scene perturbed(const Scene& scene, double size, std::uint64_t seed) {
+  Scene s = scene;
+  Random random(splitmix64(seed));
+  for (SceneObject& o : s.objects) {
+    if (o.is_static) continue;
+    Vec3 shift, axis;
+    for (int k = 0; k < 3; ++k) shift[k] = random.uniform(-size, size);
+    for (int k = 0; k < 3; ++k) axis[k] = random.uniform(-1.0, 1.0);
+    const double angle = random.uniform(-size, size);
+    const Vec3 centre = o.X_WO * o.shape.centroid();  // turn about the centre of mass
+    o.X_WO.linear() = Eigen::AngleAxisd(angle, axis.normalized()).toRotationMatrix() * o.X_WO.linear();
+    o.X_WO.translation() += centre - o.X_WO * o.shape.centroid() + shift;
+  }
+  return s;
+}
+
+double median(std::vector<double> values) {
+  std::sort(values.begin(), values.end());
+  return values[values.size() / 2];
+}
+
+// Objects listed in most of `lists` (each sorted).
+std::vector<int> majority(const std::vector<const std::vector<int>*>& lists, int n) {
+  std::vector<int> votes(n, 0), chosen;
+  for (const std::vector<int>* list : lists)
+    for (int i : *list) ++votes[i];
+  for (int i = 0; i < n; ++i)
+    if (2 * votes[i] > static_cast<int>(lists.size())) chosen.push_back(i);
+  return chosen;
+}
+
+}  // namespace
+
+OracleResult runOracle(const Scene& scene, const OracleOptions& o) {
+  if (!(o.duration > 0.0) || !(o.sample_interval > 0.0) || !(o.translation_threshold > 0.0) ||
+      !(o.rotation_threshold_deg > 0.0) || o.min_time < 0.0 || o.runs < 1 || !(o.perturbation >= 0.0))
+    throw std::invalid_argument("oracle: duration, sample interval, thresholds and runs must be positive");
+  if (o.runs == 1) return runOnce(scene, o);
+  std::vector<OracleResult> runs;
+  for (int r = 0; r < o.runs; ++r) runs.push_back(runOnce(r == 0 ? scene : perturbed(scene, o.perturbation, r), o));
+  const int n = static_cast<int>(scene.objects.size());
+  OracleResult result = runs[0];  // final poses and simulated times of the unperturbed run
+  std::vector<const std::vector<int>*> control;
+  std::vector<double> control_t, control_q;
+  for (const OracleResult& run : runs) {
+    control.push_back(&run.control_moved);
+    control_t.push_back(run.control_max_translation);
+    control_q.push_back(run.control_max_rotation_deg);
+  }
+  result.control_moved = majority(control, n);
+  result.control_max_translation = median(control_t);
+  result.control_max_rotation_deg = median(control_q);
+  for (size_t k = 0; k < result.removals.size(); ++k) {
+    RemovalOutcome& r = result.removals[k];
+    std::vector<const std::vector<int>*> moved;
+    for (const OracleResult& run : runs) moved.push_back(&run.removals[k].moved);
+    r.moved = majority(moved, n);
+    r.max_translation = r.max_rotation_deg = 0.0;
+    for (int i = 0; i < n; ++i) {
+      std::vector<double> t, q;
+      for (const OracleResult& run : runs) {
+        t.push_back(run.removals[k].translation[i]);
+        q.push_back(run.removals[k].rotation_deg[i]);
+      }
+      r.translation[i] = median(t);
+      r.rotation_deg[i] = median(q);
+      r.max_translation = std::max(r.max_translation, r.translation[i]);
+      r.max_rotation_deg = std::max(r.max_rotation_deg, r.rotation_deg[i]);
+    }
+  }
+  return result;
+}
+
 nlohmann::json oracleJson(const Scene& scene, const OracleResult& result, const OracleOptions& o) {
   auto ids = [&](const std::vector<int>& list) {
     nlohmann::json a = nlohmann::json::array();
@@ -195,6 +266,8 @@ nlohmann::json oracleJson(const Scene& scene, const OracleResult& result, const 
            {{"duration", o.duration},
             {"translation_threshold", o.translation_threshold},
             {"rotation_threshold_deg", o.rotation_threshold_deg},
+            {"runs", o.runs},
+            {"perturbation", o.perturbation},
             {"sample_interval", o.sample_interval},
             {"early_exit", o.early_exit},
             {"min_time", o.min_time},
@@ -225,6 +298,9 @@ OracleResult oracleFromJson(const Scene& scene, const nlohmann::json& report, co
     if (o.at("translation_threshold").get<double>() != options.translation_threshold ||
         o.at("rotation_threshold_deg").get<double>() != options.rotation_threshold_deg)
       throw std::invalid_argument("the report was made with other movement thresholds");
+    if (o.value("runs", 1) != options.runs)
+      throw std::invalid_argument("the report was made with " + std::to_string(o.value("runs", 1)) + " runs, not " +
+                                  std::to_string(options.runs));
     OracleResult result;
     const size_t n = scene.objects.size();
     for (const nlohmann::json& r : report.at("removals")) {

@@ -124,6 +124,24 @@ TEST(Oracle, ThresholdsAndJson) {
   EXPECT_THROW(runOracle(s, zero), std::invalid_argument);
 }
 
+// A majority of three runs, two from poses perturbed by 0.1 mm and rad: clear
+// outcomes stay as they are, the same on every call; nonsense is refused.
+TEST(Oracle, MajorityOfPerturbedRunsKeepsClearOutcomes) {
+  const Scene s = stack();
+  OracleOptions three;
+  three.runs = 3;
+  three.threads = 1;
+  const OracleResult a = runOracle(s, three), b = runOracle(s, three);
+  EXPECT_EQ(movedBy(s, a, "A"), (Ids{"B", "C"}));
+  EXPECT_EQ(movedBy(s, a, "B"), (Ids{"C"}));
+  EXPECT_EQ(movedBy(s, a, "C"), Ids{});
+  for (size_t k = 0; k < a.removals.size(); ++k) EXPECT_EQ(a.removals[k].translation, b.removals[k].translation);
+  OracleOptions none;
+  none.runs = 0;
+  EXPECT_THROW(runOracle(s, none), std::invalid_argument);
+  EXPECT_THROW(oracleFromJson(s, oracleJson(s, a, three), OracleOptions{}), std::invalid_argument);
+}
+
 // A report read back gives what the simulation gave: moved sets, deviations of
 // the displaced objects, the control run; other thresholds are refused.
 TEST(Oracle, ReportReadsBack) {

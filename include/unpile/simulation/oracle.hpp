@@ -38,6 +38,13 @@ struct OracleOptions {
   RestThresholds rest{0.01, 3.0, 0.25};
   PhysicsOptions physics;
   std::vector<int> removals;  // only these objects' removals (scene indices); empty: every movable object
+  // Majority vote against chaos: with runs > 1, every run after the first starts
+  // from the pile with each movable object moved by up to `perturbation` metres
+  // along each axis and turned by up to as many radians (seeded by the run), the
+  // control run likewise; an object moved when it moved in most runs, and its
+  // deviations are the medians over the runs.
+  int runs = 1;
+  double perturbation = 1e-4;
   int threads = 0;          // worlds run in parallel; 0: all hardware threads
   bool reuse_world = true;  // false: build a new world for every run (for testing reuse)
   // Called after each finished run (control included), from any thread, serialised.
