@@ -267,7 +267,8 @@ void BM_Settled(benchmark::State& state, SettledPile p, std::string mode) {
         row.equilibrium = a.support.equilibrium;
         row.side_friction = a.support.side_friction;
       }
-      state.counters["LPs"] = static_cast<double>(a.support.lps.plain + a.support.lps.regional + a.support.lps.residual);
+      const unpile::LpCounts& lps = a.support.lps;
+      state.counters["LPs"] = static_cast<double>(lps.plain + lps.regional + lps.residual);
     }
     const double seconds = threadCpuSeconds() - start;
     row.cpu[mode] = seconds;

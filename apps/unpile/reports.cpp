@@ -140,8 +140,7 @@ std::string costTable(const SceneDocument& doc, const SceneAnalysis& a) {
   for (const ObjectDecision& o : a.decision.objects)
     if (o.verified_moved)
       out << "removal of " << doc.scene.objects[o.object].id << " simulated: "
-          << (o.verified_moved->empty() ? std::string("nothing moved") : "moved " + idList(doc.scene, *o.verified_moved))
-          << "\n";
+          << (o.verified_moved->empty() ? "nothing moved" : "moved " + idList(doc.scene, *o.verified_moved)) << "\n";
   return out.str();
 }
 

@@ -80,7 +80,8 @@ void addOracleOptions(CLI::App& app, OracleFlags& f) {
                  "majority vote over this many runs, each after the first from poses perturbed by up to "
                  "--perturbation (default 1: one run)")
       ->check(CLI::Range(1, 99));
-  app.add_option("--perturbation", o.perturbation, "largest pose perturbation of the extra runs, m and rad (default 1e-4)")
+  app.add_option("--perturbation", o.perturbation,
+                 "largest pose perturbation of the extra runs, m and rad (default 1e-4)")
       ->check(CLI::Range(0.0, 0.01));
   app.add_option("--sample-interval", o.sample_interval, "poses are compared every this many seconds (default 0.05)")
       ->check(CLI::PositiveNumber);

@@ -72,7 +72,8 @@ struct Plan {
 // Repeatedly remove the safest object (the highest of equal cost). The other
 // safe objects of that analysis are taken next, highest first, each after one
 // cascade on what is left shows it still moves nothing; once none is left, the
-// pile is analysed again (a whole analysis per step would cost N analyses). When every removal moves something, a second arm holds an object that
+// pile is analysed again (a whole analysis per step would cost N analyses).
+// When every removal moves something, a second arm holds an object that
 // the removal would move; while it is held, objects that are safe to take with it
 // held are taken, and the held one is taken as soon as that moves nothing. If no
 // such pair exists, the plan stops and says which objects would move. Only
