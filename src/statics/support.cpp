@@ -143,12 +143,20 @@ SupportReport analyzeSupport(const Scene& scene, const std::vector<Contact>& con
   // Does the pile as given stand? Every movable object, jointly; its solution is
   // the reference of the regional certificates.
   const std::vector<char> nothing(n, 0);
-  report.equilibrium = solver->setReference(movableObjects(scene), nothing);
+  const std::vector<int> movable = movableObjects(scene);
+  if (options.side_friction_when_needed && !statics.side_friction) {
+    // A body that cannot stand even with its neighbours held shows at once that
+    // the pile cannot (a relaxation of the pile's LP): small LPs instead of a
+    // whole-pile one that has to prove infeasibility.
+    report.equilibrium =
+        std::all_of(movable.begin(), movable.end(), [&](int x) { return solver->canStand({x}, nothing); });
+  }
+  if (report.equilibrium) report.equilibrium = solver->setReference(movable, nothing);
   if (!report.equilibrium && options.side_friction_when_needed && !statics.side_friction) {
     statics.side_friction = true;
     solver = std::make_unique<EquilibriumSolver>(scene, contacts, statics);
     report.side_friction_automatic = true;
-    report.equilibrium = solver->setReference(movableObjects(scene), nothing);
+    report.equilibrium = solver->setReference(movable, nothing);
   }
   if (!report.equilibrium) findUnstable(*solver, scene, report);
   report.side_friction = statics.side_friction;
