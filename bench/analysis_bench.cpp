@@ -18,7 +18,7 @@
 //   Settled/<kind>/<N>/<mode>           a physics-settled pile (`unpile generate --kind K
 //                                       --objects N --seed 3`), one thread, CPU time:
 //                                       local, cascade (the default), plain (cascade with
-//                                       every component solved whole: the reference the
+//                                       every joint check one LP per component: what the
 //                                       regional certificates must agree with) and oracle
 //                                       (every removal simulated in Bullet)
 // The analysis entries include contact extraction; the thesis' SET column is the
