@@ -1,4 +1,4 @@
-// analyze, plan and run on the bundled examples, as the README runs them: an
+// analyze, plan, run and agree as the README runs them, on the bundled examples: an
 // object is called safe only when the analysis could show it, a pile that cannot
 // stand as given says so (exit 0: a physical outcome), and a detected pile is
 // settled by refine as run settles it.
@@ -107,6 +107,23 @@ TEST_F(Cli, ReportNamesTheFrictionModel) {
   EXPECT_EQ(strict.outJson()["friction_model"], "thesis");
   EXPECT_FALSE(strict.outJson()["friction_model_automatic"].get<bool>());
   EXPECT_EQ(run("analyze " + quote(example("boxes20_truth.json")) + " --friction-model maybe").status, 2);
+}
+
+// agree --oracle-dir: the first run simulates and stores the oracle report,
+// the second reads it and judges the same; a report made with other
+// thresholds is refused (exit 2, one line naming it, nothing written).
+TEST_F(Cli, AgreeStoresAndReusesOracleReports) {
+  const std::string stack = quote(std::string(UNPILE_TEST_DATA) + "/analysis/stack3.json");
+  const Result first = run("agree " + stack + " --oracle-dir oracles --out first.json");
+  ASSERT_EQ(first.status, 0) << first.err;
+  ASSERT_TRUE(std::filesystem::exists(path("oracles/stack3.oracle.json")));
+  const Result second = run("agree " + stack + " --oracle-dir oracles --out second.json");
+  ASSERT_EQ(second.status, 0) << second.err;
+  EXPECT_EQ(unpile::test::slurp(path("first.json")), unpile::test::slurp(path("second.json")));
+  const Result other = run("agree " + stack + " --oracle-dir oracles --translation-threshold 0.05 --out third.json");
+  EXPECT_EQ(other.status, 2);
+  EXPECT_NE(other.err.find("stack3.oracle.json"), std::string::npos) << other.err;
+  EXPECT_FALSE(std::filesystem::exists(path("third.json")));
 }
 
 }  // namespace
