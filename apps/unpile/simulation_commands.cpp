@@ -133,6 +133,15 @@ std::vector<std::string> expandScenes(const std::vector<std::string>& inputs) {
   return scenes;
 }
 
+// A JSON file that is not a scene (an oracle or agree report); bad input exits 2.
+nlohmann::json readJsonReport(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path, "", "", "cannot open the file");
+  nlohmann::json report = nlohmann::json::parse(in, nullptr, false);
+  if (report.is_discarded()) throw InputError(path, "", "", "unreadable JSON");
+  return report;
+}
+
 // The oracle of a pile: read from `oracle_dir`/<pile>.oracle.json when it is
 // there, else simulated (and written there, when a folder is given).
 OracleResult oracleOf(const std::string& path, const SceneDocument& doc, const OracleOptions& oracle,
@@ -141,9 +150,7 @@ OracleResult oracleOf(const std::string& path, const SceneDocument& doc, const O
   const std::filesystem::path cached =
       std::filesystem::path(oracle_dir) / (std::filesystem::path(path).stem().string() + ".oracle.json");
   if (std::filesystem::exists(cached)) {
-    std::ifstream in(cached);
-    const nlohmann::json report = nlohmann::json::parse(in, nullptr, false);
-    if (report.is_discarded()) throw InputError(cached.string(), "", "", "unreadable JSON");
+    const nlohmann::json report = readJsonReport(cached.string());
     try {
       return oracleFromJson(doc.scene, report, oracle);
     } catch (const std::invalid_argument& e) {
@@ -413,10 +420,7 @@ Action addAgree(CLI::App& app) {
     std::vector<PileAgreement> piles;
     if (*merge) {
       for (const std::string& path : *inputs) {
-        std::ifstream in(path);
-        if (!in) throw InputError(path, "", "", "cannot open the file");
-        const nlohmann::json report = nlohmann::json::parse(in, nullptr, false);
-        if (report.is_discarded()) throw InputError(path, "", "", "unreadable JSON");
+        const nlohmann::json report = readJsonReport(path);
         try {
           for (PileAgreement& p : agreementFromJson(report)) piles.push_back(std::move(p));
         } catch (const std::invalid_argument& e) {

@@ -14,4 +14,11 @@ int Scene::movableCount() const {
   return static_cast<int>(std::count_if(objects.begin(), objects.end(), [](const SceneObject& o) { return !o.is_static; }));
 }
 
+std::vector<int> Scene::movableObjects() const {
+  std::vector<int> movable;
+  for (int i = 0; i < static_cast<int>(objects.size()); ++i)
+    if (!objects[i].is_static) movable.push_back(i);
+  return movable;
+}
+
 }  // namespace unpile

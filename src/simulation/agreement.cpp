@@ -108,9 +108,7 @@ AnalysisAgreement compareOne(const Scene& scene, const SceneAnalysis& analysis, 
     predicted[d.object] = {d.supports.begin(), d.supports.end()};
     if (!d.safe()) unsafe.insert(d.object);
   }
-  std::vector<int> movable;
-  for (size_t i = 0; i < scene.objects.size(); ++i)
-    if (!scene.objects[i].is_static) movable.push_back(static_cast<int>(i));
+  const std::vector<int> movable = scene.movableObjects();
   for (const RemovalOutcome& r : oracle.removals) {
     const std::set<int>& supports = predicted[r.removed];
     const std::set<int> moved(r.moved.begin(), r.moved.end());

@@ -85,9 +85,6 @@ class Runner {
 OracleResult runOnce(const Scene& scene, const OracleOptions& o) {
   const Runner runner(scene, o);
   std::vector<int> tasks = {-1};
-  for (int i : o.removals)
-    if (i < 0 || i >= static_cast<int>(scene.objects.size()) || scene.objects[i].is_static)
-      throw std::invalid_argument("oracle: removal " + std::to_string(i) + " is not a movable object");
   if (o.removals.empty()) {
     for (size_t i = 0; i < scene.objects.size(); ++i)
       if (!scene.objects[i].is_static) tasks.push_back(static_cast<int>(i));
@@ -201,6 +198,9 @@ OracleResult runOracle(const Scene& scene, const OracleOptions& o) {
   if (!(o.duration > 0.0) || !(o.sample_interval > 0.0) || !(o.translation_threshold > 0.0) ||
       !(o.rotation_threshold_deg > 0.0) || o.min_time < 0.0 || o.runs < 1 || !(o.perturbation >= 0.0))
     throw std::invalid_argument("oracle: duration, sample interval, thresholds and runs must be positive");
+  for (int i : o.removals)
+    if (i < 0 || i >= static_cast<int>(scene.objects.size()) || scene.objects[i].is_static)
+      throw std::invalid_argument("oracle: removal " + std::to_string(i) + " is not a movable object");
   if (o.runs == 1) return runOnce(scene, o);
   std::vector<OracleResult> runs;
   for (int r = 0; r < o.runs; ++r) runs.push_back(runOnce(r == 0 ? scene : perturbed(scene, o.perturbation, r), o));

@@ -92,12 +92,7 @@ struct EquilibriumSolver::Lp {
     matrix.setDimensions(row_count, static_cast<int>(col_lo.size()));  // trailing rows may be empty
     lp.loadProblem(matrix, col_lo.data(), col_hi.data(), objective.data(), rhs.data(), rhs.data());
   }
-  // With residuals: the total residual of a solution, and the bodies that need one.
-  double residual(const std::vector<double>& x) const {
-    double total = 0.0;
-    for (size_t j = first_residual; j < x.size(); ++j) total += x[j];
-    return total;
-  }
+  // With residuals: the bodies that need one in a solution.
   std::vector<int> failing(const std::vector<double>& x) const {
     std::vector<int> bodies;
     for (size_t i = 0; i < free.size(); ++i) {

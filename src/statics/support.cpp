@@ -97,19 +97,12 @@ std::vector<int> fallingAfterRemoval(const EquilibriumSolver& solver, const Scen
 
 namespace {
 
-std::vector<int> movableObjects(const Scene& scene) {
-  std::vector<int> movable;
-  for (int i = 0; i < static_cast<int>(scene.objects.size()); ++i)
-    if (!scene.objects[i].is_static) movable.push_back(i);
-  return movable;
-}
-
 // The pile as given cannot stand: who cannot (a cascade that starts from the
 // least-residual failures of the whole pile), who is undetermined, and the
 // solver's reference set to the pile less what cannot stand.
 void findUnstable(EquilibriumSolver& solver, const Scene& scene, SupportReport& report) {
   const int n = static_cast<int>(scene.objects.size());
-  const std::vector<int> movable = movableObjects(scene);
+  const std::vector<int> movable = scene.movableObjects();
   auto rest = [&](const std::vector<char>& gone) {
     std::vector<int> left;
     for (int i : movable)
@@ -120,7 +113,7 @@ void findUnstable(EquilibriumSolver& solver, const Scene& scene, SupportReport& 
   std::vector<char> removed(n, 0);
   for (int u : falling) removed[u] = 1;
   solver.setReference(rest(removed), removed);  // when it stands, the cascade below starts from it
-  std::vector<int> more = fallingAfterRemoval(solver, scene, falling);
+  const std::vector<int> more = fallingAfterRemoval(solver, scene, falling);
   falling.insert(falling.end(), more.begin(), more.end());
   std::sort(falling.begin(), falling.end());
   report.unstable = falling;
@@ -130,7 +123,7 @@ void findUnstable(EquilibriumSolver& solver, const Scene& scene, SupportReport& 
     for (int x : neighbours(solver, scene, u)) undetermined[x] = 1;
   for (int i = 0; i < n; ++i)
     if (undetermined[i]) report.undetermined.push_back(i);
-  solver.setReference(rest(removed), removed);
+  if (!more.empty()) solver.setReference(rest(removed), removed);  // else it is the one set above
 }
 
 }  // namespace
@@ -143,8 +136,9 @@ SupportReport analyzeSupport(const Scene& scene, const std::vector<Contact>& con
   // Does the pile as given stand? Every movable object, jointly; its solution is
   // the reference of the regional certificates.
   const std::vector<char> nothing(n, 0);
-  const std::vector<int> movable = movableObjects(scene);
-  if (options.side_friction_when_needed && !statics.side_friction) {
+  const std::vector<int> movable = scene.movableObjects();
+  const bool may_add_side_friction = options.side_friction_when_needed && !statics.side_friction;
+  if (may_add_side_friction) {
     // A body that cannot stand even with its neighbours held shows at once that
     // the pile cannot (a relaxation of the pile's LP): small LPs instead of a
     // whole-pile one that has to prove infeasibility.
@@ -152,7 +146,7 @@ SupportReport analyzeSupport(const Scene& scene, const std::vector<Contact>& con
         std::all_of(movable.begin(), movable.end(), [&](int x) { return solver->canStand({x}, nothing); });
   }
   if (report.equilibrium) report.equilibrium = solver->setReference(movable, nothing);
-  if (!report.equilibrium && options.side_friction_when_needed && !statics.side_friction) {
+  if (!report.equilibrium && may_add_side_friction) {
     statics.side_friction = true;
     solver = std::make_unique<EquilibriumSolver>(scene, contacts, statics);
     report.side_friction_automatic = true;

@@ -31,6 +31,7 @@ struct Scene {
 
   std::optional<int> find(const std::string& id) const;
   int movableCount() const;
+  std::vector<int> movableObjects() const;  // indices of the movable objects, in scene order
 };
 
 }  // namespace unpile

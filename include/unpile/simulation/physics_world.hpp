@@ -134,8 +134,8 @@ class RestMonitor {
   double quiet_ = 0.0;
 };
 
-// At rest when, over the last `hold_time`, no present body's centre of mass
-// moved more than linear_speed * hold_time and none turned more than
+// At rest when, over the last `hold_time`, no present body's origin (its
+// centroid, for the shapes unpile generates) moved more than linear_speed * hold_time and none turned more than
 // angular_speed_deg * hold_time (5 mm and 1.5 deg with the defaults). Measured as
 // displacement over the window, so contact jitter, speeds that cross the
 // thresholds for single steps, does not count as motion; a slow creep does.
