@@ -41,10 +41,8 @@ std::optional<int> takeStillSafe(const Scene& rest, const std::vector<int>& orig
   if (candidates.empty()) return std::nullopt;
   const std::vector<Contact> contacts = findContacts(rest, options.contacts);
   EquilibriumSolver solver(rest, contacts, statics);
-  std::vector<int> movable, local;
-  for (int i = 0; i < static_cast<int>(rest.objects.size()); ++i)
-    if (!rest.objects[i].is_static) movable.push_back(i);
-  if (!solver.setReference(movable, std::vector<char>(rest.objects.size(), 0))) return std::nullopt;
+  if (!solver.setReference(rest.movableObjects(), std::vector<char>(rest.objects.size(), 0))) return std::nullopt;
+  std::vector<int> local;
   for (int c : candidates)
     local.push_back(static_cast<int>(std::find(original.begin(), original.end(), c) - original.begin()));
   while (!local.empty()) {
@@ -125,6 +123,7 @@ Plan planUnloading(const Scene& scene, const AnalysisOptions& options) {
       const SceneAnalysis analysis = analyzeScene(rest, options);
       const Decision& decision = analysis.decision;
       statics.side_friction = analysis.support.side_friction;
+      still_safe.clear();  // what is left of the previous analysis' list (a reference that failed) is stale
       if (analysis.support.equilibrium)
         for (const ObjectDecision& o : decision.objects)
           if (o.safe()) still_safe.push_back(original[o.object]);
