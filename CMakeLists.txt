@@ -73,6 +73,11 @@ unpile_module(decision
   SOURCES src/decision/decision.cpp src/decision/plan.cpp
   PUBLIC unpile::statics)
 
+# JSON reports and text summaries of refinement, analysis and plans (CLI and Python share them).
+unpile_module(report
+  SOURCES src/report/reports.cpp
+  PUBLIC unpile::decision unpile::io unpile::refine)
+
 # Simulated range scans (thesis Table 3.1 sensors) by ray casting with Embree 3.
 unpile_module(sensing
   SOURCES src/sensing/sensor.cpp src/sensing/scan.cpp src/sensing/cloud_io.cpp
@@ -88,7 +93,7 @@ unpile_module(simulation
 
 add_library(unpile INTERFACE)
 target_link_libraries(unpile INTERFACE unpile::geometry unpile::scene unpile::io unpile::refine
-                                       unpile::contacts unpile::statics unpile::decision unpile::sensing
+                                       unpile::contacts unpile::statics unpile::decision unpile::report unpile::sensing
                                        unpile::simulation)
 
 add_subdirectory(apps/unpile)

@@ -1,4 +1,4 @@
-add_executable(unpile_cli main.cpp refine_commands.cpp analysis_commands.cpp analysis_options.cpp reports.cpp simulation_commands.cpp
+add_executable(unpile_cli main.cpp refine_commands.cpp analysis_commands.cpp analysis_options.cpp simulation_commands.cpp
                           scan_command.cpp)
 set_target_properties(unpile_cli PROPERTIES OUTPUT_NAME unpile)
 target_compile_definitions(unpile_cli PRIVATE UNPILE_VERSION="${PROJECT_VERSION}")

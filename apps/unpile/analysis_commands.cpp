@@ -2,11 +2,11 @@
 #include "analysis_options.hpp"
 #include "commands.hpp"
 #include "progress_bar.hpp"
-#include "reports.hpp"
 
 #include <unpile/decision/decision.hpp>
 #include <unpile/io/scene_io.hpp>
 #include <unpile/refine/refine.hpp>
+#include <unpile/report/reports.hpp>
 #include <unpile/simulation/verify.hpp>
 
 #include <iostream>

@@ -1,11 +1,11 @@
 // validate, refine, perturb and compare: the pose-refinement side (thesis ch. 4).
 #include "commands.hpp"
-#include "reports.hpp"
 
 #include <unpile/core/error.hpp>
 #include <unpile/io/scene_io.hpp>
 #include <unpile/refine/perturb.hpp>
 #include <unpile/refine/refine.hpp>
+#include <unpile/report/reports.hpp>
 #include <unpile/scene/overlaps.hpp>
 
 #include <cstdio>

@@ -1,4 +1,4 @@
-#include "reports.hpp"
+#include <unpile/report/reports.hpp>
 
 #include <cstdio>
 #include <algorithm>
@@ -6,7 +6,7 @@
 #include <set>
 #include <sstream>
 
-namespace unpile::cli {
+namespace unpile {
 namespace {
 
 nlohmann::json vecJson(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
@@ -177,4 +177,4 @@ std::string runSummary(const SceneDocument& doc, const RefineResult& refined, co
   return s;
 }
 
-}  // namespace unpile::cli
+}  // namespace unpile

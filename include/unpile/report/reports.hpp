@@ -1,5 +1,6 @@
 #pragma once
-// JSON reports and human-readable summaries of the CLI (CONTRACT.md field names).
+// JSON reports and human-readable summaries (docs/format.md field names), shared by
+// the CLI and the Python module so that both write the same JSON.
 // Geometry in reports is in the scene file's own frame.
 #include <unpile/decision/decision.hpp>
 #include <unpile/io/scene_io.hpp>
@@ -7,7 +8,7 @@
 
 #include <string>
 
-namespace unpile::cli {
+namespace unpile {
 
 nlohmann::json refinementJson(const RefineResult& result);
 nlohmann::json analysisJson(const SceneDocument& doc, const SceneAnalysis& analysis);
@@ -19,4 +20,4 @@ std::string refineSummary(const SceneDocument& doc, const RefineResult& result);
 std::string runSummary(const SceneDocument& doc, const RefineResult& refined, const Scene& consistent,
                        const SceneAnalysis& analysis, const Plan& plan);
 
-}  // namespace unpile::cli
+}  // namespace unpile
