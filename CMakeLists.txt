@@ -4,14 +4,20 @@ project(unpile VERSION 0.1.0 LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
-if(NOT CMAKE_BUILD_TYPE)
-  set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
+# As a subproject (add_subdirectory, FetchContent) unpile leaves the parent's
+# build type, output folders and cache alone, and builds no tests or benchmarks.
+if(PROJECT_IS_TOP_LEVEL)
+  if(NOT CMAKE_BUILD_TYPE)
+    set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
+  endif()
+  set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 endif()
-set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 add_compile_options(-Wall -Wextra -Wpedantic)
 
-option(UNPILE_BUILD_TESTS "Build the GoogleTest suite" ON)
-option(UNPILE_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(UNPILE_BUILD_TESTS "Build the GoogleTest suite" ${PROJECT_IS_TOP_LEVEL})
+option(UNPILE_BUILD_BENCHMARKS "Build the Google Benchmark programs" ${PROJECT_IS_TOP_LEVEL})
+option(BUILD_SHARED_LIBS "Build the unpile libraries as shared libraries" OFF)
+include(GNUInstallDirs)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
@@ -27,18 +33,26 @@ find_package(embree 3 REQUIRED)
 
 # One target per module: core <- geometry <- scene <- {io, refine, contacts};
 # contacts <- statics <- decision.
+# Each module is installed and exported as unpile::<name> (cmake/unpileConfig.cmake.in).
 function(unpile_module name)
   cmake_parse_arguments(M "" "" "SOURCES;PUBLIC;PRIVATE" ${ARGN})
   add_library(unpile_${name} ${M_SOURCES})
   add_library(unpile::${name} ALIAS unpile_${name})
-  target_include_directories(unpile_${name} PUBLIC ${PROJECT_SOURCE_DIR}/include PRIVATE ${PROJECT_SOURCE_DIR}/src)
+  set_target_properties(unpile_${name} PROPERTIES EXPORT_NAME ${name} POSITION_INDEPENDENT_CODE ON)
+  target_include_directories(unpile_${name} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+                                                   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+                                            PRIVATE ${PROJECT_SOURCE_DIR}/src)
   target_link_libraries(unpile_${name} PUBLIC ${M_PUBLIC} PRIVATE ${M_PRIVATE})
+  install(TARGETS unpile_${name} EXPORT unpileTargets)
 endfunction()
 
 add_library(unpile_core INTERFACE)
 add_library(unpile::core ALIAS unpile_core)
-target_include_directories(unpile_core INTERFACE ${PROJECT_SOURCE_DIR}/include)
+set_target_properties(unpile_core PROPERTIES EXPORT_NAME core)
+target_include_directories(unpile_core INTERFACE $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+                                                 $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(unpile_core INTERFACE Eigen3::Eigen)
+install(TARGETS unpile_core EXPORT unpileTargets)
 
 unpile_module(geometry
   SOURCES src/geometry/polyhedron.cpp src/geometry/shape.cpp src/geometry/sat.cpp src/geometry/broadphase.cpp
@@ -51,7 +65,7 @@ unpile_module(scene
   PUBLIC unpile::geometry)
 
 unpile_module(io
-  SOURCES src/io/scene_reader.cpp src/io/scene_writer.cpp src/io/json_fields.cpp
+  SOURCES src/io/scene_reader.cpp src/io/scene_writer.cpp src/io/json_fields.cpp src/io/field_typos.cpp
   PUBLIC unpile::scene nlohmann_json::nlohmann_json)
 
 unpile_module(refine
@@ -91,10 +105,15 @@ unpile_module(simulation
   PUBLIC unpile::decision unpile::io
   PRIVATE PkgConfig::BULLET Threads::Threads)
 
+# The whole library: unpile::unpile.
 add_library(unpile INTERFACE)
+add_library(unpile::unpile ALIAS unpile)
 target_link_libraries(unpile INTERFACE unpile::geometry unpile::scene unpile::io unpile::refine
                                        unpile::contacts unpile::statics unpile::decision unpile::report unpile::sensing
                                        unpile::simulation)
+install(TARGETS unpile EXPORT unpileTargets)
+install(DIRECTORY include/unpile TYPE INCLUDE)
+include(cmake/package.cmake)
 
 add_subdirectory(apps/unpile)
 
@@ -106,7 +125,8 @@ if(UNPILE_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
 
-add_executable(make_stacked_pile tools/make_stacked_pile.cpp)
-target_link_libraries(make_stacked_pile PRIVATE unpile CLI11::CLI11)
-
-add_subdirectory(examples)
+if(PROJECT_IS_TOP_LEVEL)
+  add_executable(make_stacked_pile tools/make_stacked_pile.cpp)
+  target_link_libraries(make_stacked_pile PRIVATE unpile CLI11::CLI11)
+  add_subdirectory(examples)
+endif()

@@ -43,3 +43,10 @@ endif()
 if(simulation_sources)
   unpile_test(simulation_tests SOURCES ${simulation_sources} LIBS unpile::simulation unpile::io)
 endif()
+
+# The installed package and the subproject build, as a user's project sees them.
+add_test(NAME package.installed_consumer
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package/consumer_test.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+                 $<TARGET_FILE:safest_object>)
+add_test(NAME package.subproject COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package/subproject_test.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(package.installed_consumer package.subproject PROPERTIES TIMEOUT 600)

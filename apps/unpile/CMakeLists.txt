@@ -3,3 +3,4 @@ add_executable(unpile_cli main.cpp refine_commands.cpp analysis_commands.cpp ana
 set_target_properties(unpile_cli PROPERTIES OUTPUT_NAME unpile)
 target_compile_definitions(unpile_cli PRIVATE UNPILE_VERSION="${PROJECT_VERSION}")
 target_link_libraries(unpile_cli PRIVATE unpile CLI11::CLI11)
+install(TARGETS unpile_cli)

@@ -32,7 +32,7 @@ Action addAnalyze(CLI::App& app) {
                  "then safe only if nothing moved (\"verified_moved\" in the report)")
       ->check(CLI::Range(0, 10000));
   return [=] {
-    const SceneDocument doc = readScene(*scene);
+    const SceneDocument doc = loadScene(*scene);
     AnalysisOptions options = resolved(*flags);
     ProgressBar bar(*progress, "removals");
     options.support.progress = [&](int done, int total) { bar.update(done, total); };
@@ -58,7 +58,7 @@ Action addPlan(CLI::App& app) {
   app.add_option("--out", *out, "write the plan here instead of stdout");
   addAnalysisOptions(app, *flags);
   return [=] {
-    const SceneDocument doc = readScene(*scene);
+    const SceneDocument doc = loadScene(*scene);
     writeJson(planJson(doc, planUnloading(doc.scene, resolved(*flags))), *out);
     return 0;
   };
@@ -74,7 +74,7 @@ Action addRun(CLI::App& app) {
   app.add_option("--out", *out, "also write the whole report (refined scene, analysis, plan) as JSON here");
   addAnalysisOptions(app, *flags);
   return [=] {
-    const SceneDocument doc = readScene(*scene);
+    const SceneDocument doc = loadScene(*scene);
     const AnalysisOptions options = resolved(*flags);
     RefineOptions refine_options;
     refine_options.settle = !*no_settle;

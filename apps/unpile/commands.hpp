@@ -2,13 +2,19 @@
 // The subcommands of the unpile CLI. Each registers its options on the app and
 // returns the action to run when it was chosen; parsing, error reporting and
 // exit codes live in main.cpp.
+#include <unpile/io/scene_io.hpp>
+
 #include <CLI/CLI.hpp>
 
 #include <functional>
+#include <string>
 
 namespace unpile::cli {
 
 using Action = std::function<int()>;
+
+// readScene, with the reader's warnings (likely misspelt fields) on stderr.
+SceneDocument loadScene(const std::string& path);
 
 Action addValidate(CLI::App& app);
 Action addRefine(CLI::App& app);

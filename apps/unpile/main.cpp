@@ -9,6 +9,16 @@
 #include <map>
 #include <string>
 
+namespace unpile::cli {
+
+SceneDocument loadScene(const std::string& path) {
+  SceneDocument doc = readScene(path);
+  for (const std::string& warning : doc.warnings) std::cerr << "warning: " << warning << "\n";
+  return doc;
+}
+
+}  // namespace unpile::cli
+
 int main(int argc, char** argv) {
   unpile::retainLpWorkspace();  // analyze, plan, run and agree solve thousands of small LPs
   CLI::App app{"unpile: safe object extraction from piles (Mojtahedzadeh 2016)", "unpile"};

@@ -30,7 +30,7 @@ Action addValidate(CLI::App& app) {
   app.add_option("scene", *scene, "scene file, or - for stdin")->required();
   app.add_option("--out", *out, "write the report here instead of stdout");
   return [=] {
-    const SceneDocument doc = readScene(*scene);
+    const SceneDocument doc = loadScene(*scene);
     const std::vector<PairOverlap> overlaps = findOverlaps(doc.scene);
     writeJson({{"valid", true},
                {"objects", doc.scene.objects.size()},
@@ -64,7 +64,7 @@ Action addRefine(CLI::App& app) {
   app.add_flag("--summary", *summary,
                "print a short human-readable summary on stdout (the scene then goes only to --out)");
   return [=] {
-    const SceneDocument doc = readScene(*scene);
+    const SceneDocument doc = loadScene(*scene);
     RefineOptions opts = *options;
     opts.method = refineMethodFromString(*method);
     const RefineResult result = refine(doc.scene, opts);
@@ -92,7 +92,7 @@ Action addPerturb(CLI::App& app) {
       ->check(CLI::NonNegativeNumber);
   app.add_option("--seed", options->seed, "random seed");
   return [=] {
-    const SceneDocument doc = readScene(*scene);
+    const SceneDocument doc = loadScene(*scene);
     writeJson(sceneJson(doc, perturb(doc.scene, *options)), *out);
     return 0;
   };
@@ -108,7 +108,7 @@ Action addCompare(CLI::App& app) {
   app.add_option("--initial", *initial, "the noisy scene the refinement started from")->required();
   app.add_option("--out", *out, "write the report here instead of stdout");
   return [=] {
-    const SceneDocument r = readScene(*refined), t = readScene(*truth), d = readScene(*initial);
+    const SceneDocument r = loadScene(*refined), t = loadScene(*truth), d = loadScene(*initial);
     for (const SceneObject& o : t.scene.objects)
       if (!o.is_static && (!r.scene.find(o.id) || !d.scene.find(o.id)))
         throw InputError(r.scene.find(o.id) ? *initial : *refined, o.id, "id", "object of the truth scene is missing");

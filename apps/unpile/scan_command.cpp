@@ -168,12 +168,8 @@ Action addScan(CLI::App& app) {
     }
     if (!a->scene_out.empty() && a->out.empty()) optionError("--scene-out", "needs --out, the cloud it refers to");
 
-    const SceneDocument doc = readScene(a->scene);
-    Vec3 container_origin = Vec3::Zero();
-    if (doc.json.contains("container") && doc.json["container"].contains("position"))
-      container_origin = doc.q_IS * Vec3(doc.json["container"]["position"][0].get<double>(),
-                                         doc.json["container"]["position"][1].get<double>(),
-                                         doc.json["container"]["position"][2].get<double>());
+    const SceneDocument doc = loadScene(a->scene);
+    const Vec3 container_origin = doc.container_position.value_or(Vec3::Zero());
     Isometry3 X_WS = doorSensorPose(container_origin, a->distance, a->height);
     if (!a->position.empty()) X_WS.translation() = doc.q_IS * Vec3(a->position[0], a->position[1], a->position[2]);
     if (!a->look_at.empty()) {

@@ -165,7 +165,7 @@ OracleResult oracleOf(const std::string& path, const SceneDocument& doc, const O
 
 PileAgreement agreeOne(const std::string& path, const AnalysisOptions& analysis, const OracleOptions& oracle,
                        const std::string& oracle_dir = "", int verify = 0) {
-  const SceneDocument doc = readScene(path);
+  const SceneDocument doc = loadScene(path);
   AnalysisOptions local = analysis, cascade = analysis;
   local.support.analysis = SupportAnalysis::kLocal;
   cascade.support.analysis = SupportAnalysis::kCascade;
@@ -382,7 +382,7 @@ Action addOracle(CLI::App& app) {
       else writeJson(agreementJson(piles), *out);
       return 0;
     }
-    const SceneDocument doc = readScene(*scene);
+    const SceneDocument doc = loadScene(*scene);
     const OracleResult result = runOracle(doc.scene, o);
     bar.finish();
     writeJson(oracleJson(doc.scene, result, o), *out);

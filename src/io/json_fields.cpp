@@ -74,6 +74,28 @@ Vec3 FieldContext::vec3(const nlohmann::json& value, const std::string& field) c
   return v;
 }
 
+Vec3 FieldContext::point(const nlohmann::json& value, const std::string& field) const {
+  if (!value.is_object()) return vec3(value, field);
+  const FieldContext named = nested(field);
+  return {named.number(named.required(value, "x"), "x"), named.number(named.required(value, "y"), "y"),
+          named.number(named.required(value, "z"), "z")};
+}
+
+Quat FieldContext::quaternion(const nlohmann::json& value, const std::string& field) const {
+  Quat q;
+  if (value.is_object()) {
+    const FieldContext named = nested(field);
+    q = Quat(named.number(named.required(value, "w"), "w"), named.number(named.required(value, "x"), "x"),
+             named.number(named.required(value, "y"), "y"), named.number(named.required(value, "z"), "z"));
+  } else {
+    if (!value.is_array() || value.size() != 4) fail(field, "expected [x, y, z, w]");
+    q = Quat(number(value[3], field + "[3]"), number(value[0], field + "[0]"), number(value[1], field + "[1]"),
+             number(value[2], field + "[2]"));
+  }
+  if (q.norm() < 1e-12) fail(field, "quaternion has zero length");
+  return q.normalized();
+}
+
 const nlohmann::json& FieldContext::object(const nlohmann::json& value, const std::string& field) const {
   if (!value.is_object()) fail(field, "expected an object, got " + std::string(value.type_name()));
   return value;

@@ -36,6 +36,10 @@ class FieldContext {
   bool boolean(const nlohmann::json& value, const std::string& field) const;
   std::string string(const nlohmann::json& value, const std::string& field) const;
   Vec3 vec3(const nlohmann::json& value, const std::string& field) const;
+  // A position as [x, y, z] or, as in geometry_msgs/Point, {"x": …, "y": …, "z": …}.
+  Vec3 point(const nlohmann::json& value, const std::string& field) const;
+  // [x, y, z, w] or, as in geometry_msgs/Quaternion, {"x": …, "y": …, "z": …, "w": …}; normalised.
+  Quat quaternion(const nlohmann::json& value, const std::string& field) const;
   const nlohmann::json& object(const nlohmann::json& value, const std::string& field) const;
   const nlohmann::json& array(const nlohmann::json& value, const std::string& field) const;
 

@@ -1,6 +1,7 @@
 #include <unpile/io/scene_io.hpp>
 #include <unpile/scene/container.hpp>
 
+#include "field_typos.hpp"
 #include "json_fields.hpp"
 
 #include <cmath>
@@ -49,20 +50,17 @@ int readSegments(const FieldContext& ctx, const json& shape) {
   return segments;
 }
 
-// Pose fields: position, and orientation [x, y, z, w] or rpy (fixed-axis roll, pitch, yaw).
+// Pose fields: position, and orientation [x, y, z, w] or rpy (fixed-axis roll,
+// pitch, yaw); position and orientation may also be named as in geometry_msgs/Pose.
 Isometry3 readPose(const FieldContext& ctx, const json& pose) {
   ctx.object(pose, "");
   Isometry3 X = Isometry3::Identity();
-  X.translation() = ctx.vec3(ctx.required(pose, "position"), "position");
+  X.translation() = ctx.point(ctx.required(pose, "position"), "position");
   const json* q = ctx.optional(pose, "orientation");
   const json* rpy = ctx.optional(pose, "rpy");
   if (q && rpy) ctx.fail("orientation", "give either orientation or rpy, not both");
   if (q) {
-    if (!q->is_array() || q->size() != 4) ctx.fail("orientation", "expected [x, y, z, w]");
-    Quat quat(ctx.number((*q)[3], "orientation[3]"), ctx.number((*q)[0], "orientation[0]"),
-              ctx.number((*q)[1], "orientation[1]"), ctx.number((*q)[2], "orientation[2]"));
-    if (quat.norm() < 1e-12) ctx.fail("orientation", "quaternion has zero length");
-    X.linear() = quat.normalized().toRotationMatrix();
+    X.linear() = ctx.quaternion(*q, "orientation").toRotationMatrix();
   } else if (rpy) {
     const Vec3 a = ctx.vec3(*rpy, "rpy");
     X.linear() = (Eigen::AngleAxisd(a.z(), Vec3::UnitZ()) * Eigen::AngleAxisd(a.y(), Vec3::UnitY()) *
@@ -299,6 +297,7 @@ SceneDocument parseScene(const json& input, const std::string& name) {
   ctx.object(input, "(top level)");
   Path bad;
   if (findNonFinite(input, bad)) failAt(name, input, bad, "not a finite number");
+  doc.warnings = io::likelyTypos(input, name);
 
   if (const json* up = ctx.optional(input, "up")) {
     const Vec3 u = ctx.vec3(*up, "up");
@@ -330,7 +329,8 @@ SceneDocument parseScene(const json& input, const std::string& name) {
     const std::string type = cctx.string(cctx.required(*c, "type"), "type");
     if (type != "iso20") cctx.fail("type", "unknown container type '" + type + "' (iso20)");
     Vec3 position = Vec3::Zero();
-    if (const json* p = cctx.optional(*c, "position")) position = cctx.vec3(*p, "position");
+    if (const json* p = cctx.optional(*c, "position")) position = cctx.point(*p, "position");
+    doc.container_position = doc.q_IS * position;
     for (SceneObject& wall : iso20Container(doc.q_IS * position, defaults.friction)) {
       if (!ids.insert(wall.id).second)
         FieldContext(name, wall.id).fail("id", "duplicate id: the iso20 container adds an object of this id");

@@ -24,8 +24,13 @@ nlohmann::json sceneJson(const SceneDocument& doc, const Scene& scene) {
     const Quat q = (q_SI * Quat(moved.linear())).normalized();
     nlohmann::json& pose = out["objects"][k]["pose"];
     pose.erase("rpy");
-    pose["position"] = {p.x(), p.y(), p.z()};
-    pose["orientation"] = {q.x(), q.y(), q.z(), q.w()};
+    if (pose["position"].is_object()) {  // the geometry_msgs/Pose form stays named
+      pose["position"] = {{"x", p.x()}, {"y", p.y()}, {"z", p.z()}};
+      pose["orientation"] = {{"x", q.x()}, {"y", q.y()}, {"z", q.z()}, {"w", q.w()}};
+    } else {
+      pose["position"] = {p.x(), p.y(), p.z()};
+      pose["orientation"] = {q.x(), q.y(), q.z(), q.w()};
+    }
   }
   return out;
 }

@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,9 @@ struct SceneDocument {
   Scene scene;                     // internal z-up frame, container objects appended
   Quat q_IS = Quat::Identity();    // rotation from the file's frame S to the internal frame I
   std::vector<int> object_of_entry;  // scene index of json["objects"][k]
+  std::optional<Vec3> container_position;  // internal frame, when the file has a container preset
+  // Unknown fields one edit away from a known one ("positon"): kept, but likely typos.
+  std::vector<std::string> warnings;
 };
 
 // Throws InputError naming file, object and field on any bad input.

@@ -1,0 +1,104 @@
+// The geometry_msgs/Pose-style named form of poses reads as the array form does,
+// and a misspelt field is kept but named in a warning (docs/format.md).
+#include <nlohmann/json.hpp>
+
+#include <gtest/gtest.h>
+
+#include "cli_fixture.hpp"
+
+#include <fstream>
+#include <string>
+
+namespace {
+
+using nlohmann::json;
+using unpile::test::Cli;
+using unpile::test::quote;
+using unpile::test::slurp;
+
+std::string example(const std::string& name) { return std::string(UNPILE_TEST_DATA) + "/../../examples/" + name; }
+
+// Every pose of `scene` rewritten as {"position": {"x": …}, "orientation": {"x": …, "w": …}}.
+json named(json scene) {
+  for (json& o : scene["objects"]) {
+    json& pose = o["pose"];
+    const json p = pose["position"];
+    pose["position"] = {{"x", p[0]}, {"y", p[1]}, {"z", p[2]}};
+    if (pose.contains("orientation")) {
+      const json q = pose["orientation"];
+      pose["orientation"] = {{"x", q[0]}, {"y", q[1]}, {"z", q[2]}, {"w", q[3]}};
+    }
+  }
+  return scene;
+}
+
+void write(const std::string& path, const json& j) { std::ofstream(path) << j.dump(2); }
+
+TEST_F(Cli, NamedPoseFormGivesByteIdenticalAnalysis) {
+  const json arrays = json::parse(slurp(example("boxes20_detected.json")));
+  ASSERT_TRUE(arrays["objects"][0]["pose"]["orientation"].is_array());
+  write(path("arrays.json"), arrays);
+  write(path("named.json"), named(arrays));
+  for (const std::string command : {"analyze", "plan"}) {
+    const auto from_arrays = run(command + " arrays.json");
+    const auto from_named = run(command + " named.json");
+    ASSERT_EQ(from_arrays.status, 0) << from_arrays.err;
+    ASSERT_EQ(from_named.status, 0) << from_named.err;
+    EXPECT_EQ(from_named.out, from_arrays.out) << command;
+  }
+}
+
+TEST_F(Cli, RefineKeepsTheNamedFormOfMovedPoses) {
+  write(path("named.json"), named(json::parse(slurp(example("boxes20_detected.json")))));
+  const auto r = run("refine named.json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json refined = r.outJson();
+  int moved = 0;
+  const json input = json::parse(slurp(path("named.json")));
+  for (std::size_t k = 0; k < refined["objects"].size(); ++k) {
+    const json& pose = refined["objects"][k]["pose"];
+    EXPECT_TRUE(pose["position"].is_object()) << k;
+    EXPECT_TRUE(pose["position"].contains("z")) << k;
+    moved += pose != input["objects"][k]["pose"];
+  }
+  EXPECT_GT(moved, 0);  // the detected pile floats: refine lowers it
+}
+
+TEST_F(Cli, NamedFieldsAreCheckedByName) {
+  json scene = named(json::parse(slurp(example("boxes20_detected.json"))));
+  scene["objects"][0]["pose"]["orientation"].erase("w");
+  write(path("bad.json"), scene);
+  const auto r = run("analyze bad.json");
+  EXPECT_EQ(r.status, 2);
+  const std::string id = scene["objects"][0]["id"];
+  EXPECT_NE(r.err.find("object '" + id + "': field 'pose.orientation.w': missing"), std::string::npos) << r.err;
+}
+
+TEST_F(Cli, FieldOneEditFromAKnownOneIsWarnedAboutAndKept) {
+  json scene = json::parse(slurp(example("boxes20_truth.json")));
+  json& first = scene["objects"][0];
+  const std::string id = first["id"];
+  first["frction"] = 0.3;        // a deletion
+  first["pose"]["rpy "] = 1;      // an insertion: unknown fields of the pose are checked too
+  first["comment"] = "fragile";  // unknown and unlike any known field: no warning
+  scene["contianer"] = {{"type", "iso20"}};  // a swap of neighbours
+  write(path("typos.json"), scene);
+  const auto r = run("validate typos.json --out checked.json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("warning: typos.json: object '" + id + "': field 'frction': unknown, kept as is; did you mean "
+                       "'friction'?"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("field 'pose.rpy ': unknown, kept as is; did you mean 'rpy'?"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("field 'contianer': unknown, kept as is; did you mean 'container'?"), std::string::npos)
+      << r.err;
+  EXPECT_EQ(r.err.find("comment"), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 3) << r.err;
+
+  const auto rewritten = run("refine typos.json");
+  ASSERT_EQ(rewritten.status, 0) << rewritten.err;
+  EXPECT_EQ(rewritten.outJson()["objects"][0]["frction"], 0.3);
+  EXPECT_EQ(rewritten.outJson()["contianer"], scene["contianer"]);
+}
+
+}  // namespace

@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# A user's view of the installed library (issue 11): install into a temporary
+# prefix, build examples/safest_object.cpp out of tree with find_package(unpile)
+# and again with pkg-config, run both on a bundled pile, and check that they
+# answer as the in-tree build of the same program does.
+#   consumer_test.sh BUILD_DIR SOURCE_DIR IN_TREE_SAFEST_OBJECT
+set -euo pipefail
+build=$1 source=$2 in_tree=$3
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+prefix=$work/prefix
+scene=$source/examples/boxes20_detected.json
+
+cmake --install "$build" --prefix "$prefix" > /dev/null
+test -x "$prefix/bin/unpile" || { echo "the CLI is not installed"; exit 1; }
+"$prefix/bin/unpile" --version
+
+# CMake: find_package(unpile CONFIG REQUIRED) and unpile::unpile.
+cmake -S "$source/examples" -B "$work/cmake-build" -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_BUILD_TYPE=Release > /dev/null
+cmake --build "$work/cmake-build" > /dev/null
+# pkg-config: static archives need their private dependencies (--static).
+export PKG_CONFIG_PATH=$(dirname "$(find "$prefix" -name unpile.pc)")
+# shellcheck disable=SC2046
+g++ -std=c++20 -O1 "$source/examples/safest_object.cpp" -o "$work/pkgconfig-safest" \
+    $(pkg-config --cflags unpile) $(pkg-config --static --libs unpile)
+
+expected=$("$in_tree" "$scene")
+grep -q '^take first: ' <<< "$expected" || { echo "in-tree program gave no answer: $expected"; exit 1; }
+for program in "$work/cmake-build/safest_object" "$work/pkgconfig-safest"; do
+  answer=$("$program" "$scene")
+  if [ "$answer" != "$expected" ]; then
+    echo "$program answered differently from the in-tree build:"; diff <(echo "$expected") <(echo "$answer"); exit 1
+  fi
+done
+echo "installed package: find_package and pkg-config consumers agree with the in-tree build ($(tail -1 <<< "$expected"))"
