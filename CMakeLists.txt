@@ -113,6 +113,7 @@ target_link_libraries(unpile INTERFACE unpile::geometry unpile::scene unpile::io
                                        unpile::simulation)
 install(TARGETS unpile EXPORT unpileTargets)
 install(DIRECTORY include/unpile TYPE INCLUDE)
+install(FILES LICENSE README.md TYPE DOC)
 include(cmake/package.cmake)
 
 add_subdirectory(apps/unpile)
