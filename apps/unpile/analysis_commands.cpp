@@ -1,6 +1,7 @@
 // analyze, plan and run: support analysis and decision (thesis §5.2, §5.4).
 #include "analysis_options.hpp"
 #include "commands.hpp"
+#include "option_checks.hpp"
 #include "progress_bar.hpp"
 
 #include <unpile/decision/decision.hpp>
@@ -30,11 +31,11 @@ Action addAnalyze(CLI::App& app) {
   app.add_option("--verify", *verify,
                  "also simulate the removal of the K best candidates (Bullet, as the oracle does); an object is "
                  "then safe only if nothing moved (\"verified_moved\" in the report)")
-      ->check(CLI::Range(0, 10000));
+      ->check(between(0, 10000));
   return [=] {
     const SceneDocument doc = readScene(*scene);
     AnalysisOptions options = resolved(*flags);
-    ProgressBar bar(*progress, "removals");
+    ProgressBar bar(*progress, "analyze", "removals");
     options.support.progress = [&](int done, int total) { bar.update(done, total); };
     SceneAnalysis analysis = analyzeScene(doc.scene, options);
     bar.finish();
@@ -53,13 +54,18 @@ Action addAnalyze(CLI::App& app) {
 Action addPlan(CLI::App& app) {
   auto scene = std::make_shared<std::string>();
   auto out = std::make_shared<std::string>();
+  auto format = std::make_shared<std::string>("json");
   auto flags = std::make_shared<AnalysisFlags>();
   app.add_option("scene", *scene, "scene file, or - for stdin")->required();
   app.add_option("--out", *out, "write the plan here instead of stdout");
+  app.add_option("--format", *format, "json or table (the steps, then the outcome)")
+      ->check(CLI::IsMember({"json", "table"}));
   addAnalysisOptions(app, *flags);
   return [=] {
     const SceneDocument doc = readScene(*scene);
-    writeJson(planJson(doc, planUnloading(doc.scene, resolved(*flags))), *out);
+    const Plan plan = planUnloading(doc.scene, resolved(*flags));
+    if (*format == "table") writeText(planTable(doc, plan), *out);
+    else writeJson(planJson(doc, plan), *out);
     return 0;
   };
 }

@@ -1,4 +1,5 @@
 #include "analysis_options.hpp"
+#include "option_checks.hpp"
 
 namespace unpile::cli {
 
@@ -7,18 +8,18 @@ void addAnalysisOptions(CLI::App& app, AnalysisFlags& flags, bool choose_analysi
     app.add_option("--analysis", flags.analysis, "cascade (default: removals cascade, joint equilibrium) or local "
                                                  "(thesis Alg. 5.2 with transitive closure)")
         ->check(CLI::IsMember({"cascade", "local"}));
-    app.add_option("--threads", flags.options.support.threads, "removals analysed in parallel (default: all cores)")
-        ->check(CLI::NonNegativeNumber);
+    app.add_option("--threads", flags.options.support.threads, "removals analysed in parallel (0: all cores)")
+        ->check(nonNegative());
   }
   app.add_option("--contact-tolerance", flags.options.contacts.tolerance,
-                 "gap or penetration within which objects touch, m (default 0.005)")
-      ->check(CLI::PositiveNumber);
+                 "gap or penetration within which objects touch, m")
+      ->check(positive());
   app.add_option("--vertical-tolerance-deg", flags.options.support.statics.vertical_plane_tolerance_deg,
-                 "separating planes this close to vertical give no ACT relation (default 1)")
-      ->check(CLI::Range(0.0, 45.0));
+                 "separating planes this close to vertical give no ACT relation")
+      ->check(between(0.0, 45.0));
   app.add_option("--friction-edges", flags.options.support.statics.friction_cone_edges,
-                 "edges of the inscribed friction pyramid (default 8)")
-      ->check(CLI::Range(3, 64));
+                 "edges of the inscribed friction pyramid")
+      ->check(between(3, 64));
   app.add_option("--friction-model", flags.friction_model,
                  "friction across vertical contacts: auto (default: only when the pile cannot stand as given "
                  "without it), thesis (never, §5.2.3 case 3) or side (always)")

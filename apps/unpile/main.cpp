@@ -1,23 +1,31 @@
 // unpile: which object can a robot take out of a pile without moving the others.
 // Exit status: 0 done, 2 bad input (one line on stderr), 1 any other failure.
+#include "command_suggestion.hpp"
 #include "commands.hpp"
 
 #include <unpile/core/error.hpp>
 #include <unpile/statics/equilibrium.hpp>
 
+#include <algorithm>
 #include <iostream>
 #include <map>
 #include <string>
+#include <vector>
 
 int main(int argc, char** argv) {
   unpile::retainLpWorkspace();  // analyze, plan, run and agree solve thousands of small LPs
   CLI::App app{"unpile: safe object extraction from piles (Mojtahedzadeh 2016)", "unpile"};
   app.set_version_flag("--version", std::string("unpile ") + UNPILE_VERSION);
   app.require_subcommand(1);
+  app.option_defaults()->always_capture_default();  // copied into each subcommand: --help shows every default
   std::map<CLI::App*, unpile::cli::Action> actions;
+  std::vector<std::string> names;
   auto add = [&](const char* name, const char* help, auto registrar) {
     CLI::App* sub = app.add_subcommand(name, help);
+    names.push_back(name);
     actions[sub] = registrar(*sub);
+    for (CLI::Option* option : sub->get_options())
+      if (option->get_default_str() == "[]") option->default_str("");  // an empty list is no default to show
   };
   add("analyze", "contacts, ACT and SUPP relations, cost of removing each object, safest objects",
       unpile::cli::addAnalyze);
@@ -26,7 +34,7 @@ int main(int argc, char** argv) {
   add("validate", "check a scene; list inter-penetrating pairs with their depth", unpile::cli::addValidate);
   add("refine", "resolve inter-penetrations by the smallest translations", unpile::cli::addRefine);
   add("perturb", "add Gaussian pose noise to the movable objects", unpile::cli::addPerturb);
-  add("compare", "pose errors IPE, RPE and PER of a refined scene against the truth", unpile::cli::addCompare);
+  add("compare", "pose errors IPE, RPE (m) and PER (%) of a refined scene against the truth", unpile::cli::addCompare);
   add("generate", "a random pile settled by physics (Bullet) in a 20-foot container, on a floor or a pallet; "
       "many piles with --count", unpile::cli::addGenerate);
   add("oracle", "removal ground truth by simulation: what moves when each object is taken out",
@@ -36,6 +44,16 @@ int main(int argc, char** argv) {
   add("scan", "simulated range scan (kinect, sr4000, fotonic-b70, lms200-tilt, ideal, custom): point cloud, "
       "visible fraction of each object", unpile::cli::addScan);
 
+  // The app takes no positional argument: the first that is not an option names the command.
+  for (int k = 1; k < argc; ++k) {
+    const std::string word = argv[k];
+    if (word.empty() || word[0] == '-') continue;
+    if (std::find(names.begin(), names.end(), word) != names.end()) break;
+    const std::string guess = unpile::cli::nearestName(word, names);
+    std::cerr << "unpile: unknown command '" << word << "'"
+              << (guess.empty() ? " (see unpile --help)" : "; did you mean '" + guess + "'?") << "\n";
+    return 2;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -1,5 +1,6 @@
 // validate, refine, perturb and compare: the pose-refinement side (thesis ch. 4).
 #include "commands.hpp"
+#include "option_checks.hpp"
 
 #include <unpile/core/error.hpp>
 #include <unpile/io/scene_io.hpp>
@@ -54,9 +55,9 @@ Action addRefine(CLI::App& app) {
                  "auto (default: dls when it resolves a few overlaps at once, else slp), slp (all objects at once), "
                  "astar or dls (thesis Alg. 4.2, 4.3)")
       ->check(CLI::IsMember({"auto", "slp", "astar", "dls"}));
-  app.add_option("--max-nodes", options->max_nodes, "visited-node budget of astar and dls")->check(CLI::PositiveNumber);
-  app.add_option("--max-depth", options->max_depth, "depth limit of dls")->check(CLI::PositiveNumber);
-  app.add_option("--max-iterations", options->max_iterations, "LP budget of slp")->check(CLI::PositiveNumber);
+  app.add_option("--max-nodes", options->max_nodes, "visited-node budget of astar and dls")->check(positive());
+  app.add_option("--max-depth", options->max_depth, "depth limit of dls")->check(positive());
+  app.add_option("--max-iterations", options->max_iterations, "LP budget of slp")->check(positive());
   options->settle = true;  // a detected pile is analysed as `run` does: floating objects lowered
   app.add_flag("--settle,!--no-settle", options->settle,
                "afterwards lower every movable object straight down until it rests on something (default; "
@@ -76,6 +77,12 @@ Action addRefine(CLI::App& app) {
     } else {
       writeJson(refined, *out);
     }
+    // Overlaps left within the budget are a result, not a failure: the scene is
+    // written, the report says "success": false, and the user is told once.
+    if (!result.success)
+      std::fprintf(stderr, "unpile refine: %s: not resolved, %d pairs still overlap (total depth %.4f m) after %d %s\n",
+                   doc.name.c_str(), result.remaining_overlaps, result.remaining_depth, result.nodes,
+                   result.method == RefineMethod::kSlp ? "LPs" : "nodes");
     return 0;
   };
 }
@@ -87,9 +94,9 @@ Action addPerturb(CLI::App& app) {
   app.add_option("scene", *scene, "scene file, or - for stdin")->required();
   app.add_option("--out", *out, "write the noisy scene here instead of stdout");
   app.add_option("--sigma-t", options->sigma_translation, "std. dev. of each translation component, m")
-      ->check(CLI::NonNegativeNumber);
+      ->check(nonNegative());
   app.add_option("--sigma-r", options->sigma_rotation_deg, "std. dev. of each Euler angle, degrees")
-      ->check(CLI::NonNegativeNumber);
+      ->check(nonNegative());
   app.add_option("--seed", options->seed, "random seed");
   return [=] {
     const SceneDocument doc = readScene(*scene);
@@ -103,6 +110,9 @@ Action addCompare(CLI::App& app) {
   auto truth = std::make_shared<std::string>();
   auto initial = std::make_shared<std::string>();
   auto out = std::make_shared<std::string>();
+  app.footer("Thesis eqs. 4.3-4.5, over the movable objects matched by id: IPE and RPE are the summed distances "
+             "of the noisy and of the refined positions from the true ones (m; orientation is not counted), "
+             "PER = (IPE - RPE) / IPE * 100 (%). The report names these units in \"units\".");
   app.add_option("scene", *refined, "refined scene")->required();
   app.add_option("truth", *truth, "ground-truth scene")->required();
   app.add_option("--initial", *initial, "the noisy scene the refinement started from")->required();
@@ -113,7 +123,9 @@ Action addCompare(CLI::App& app) {
       if (!o.is_static && (!r.scene.find(o.id) || !d.scene.find(o.id)))
         throw InputError(r.scene.find(o.id) ? *initial : *refined, o.id, "id", "object of the truth scene is missing");
     const PoseError e = poseError(r.scene, t.scene, d.scene);
-    writeJson({{"ipe", e.ipe}, {"rpe", e.rpe}, {"per", e.per}}, *out);
+    // Thesis eqs. 4.3-4.5: IPE and RPE sum translation errors only (no rotation), PER is their relative change.
+    writeJson({{"ipe", e.ipe}, {"rpe", e.rpe}, {"per", e.per}, {"units", {{"ipe", "m"}, {"rpe", "m"}, {"per", "%"}}}},
+              *out);
     return 0;
   };
 }

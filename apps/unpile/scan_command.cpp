@@ -1,5 +1,6 @@
 // scan: a simulated range scan of a scene (thesis Table 3.1 sensors, Embree ray casting).
 #include "commands.hpp"
+#include "option_checks.hpp"
 
 #include <unpile/core/error.hpp>
 #include <unpile/io/scene_io.hpp>
@@ -116,11 +117,11 @@ Action addScan(CLI::App& app) {
   app.add_option("--report", a->report, "write the JSON report here instead of stdout");
   app.add_option("--scene-out", a->scene_out, "also write the scene with its \"cloud\" field set to --out");
   app.add_flag("--ascii", a->ascii, "ASCII cloud (default binary)");
-  app.add_option("--seed", a->seed, "seed of the range noise and dropout (default 1)");
+  app.add_option("--seed", a->seed, "seed of the range noise and dropout");
   app.add_flag("--no-noise", a->no_noise, "exact ranges");
   app.add_flag("--no-dropout", a->no_dropout, "every ray that hits within range returns");
-  app.add_option("--distance", a->distance, "sensor distance outside the container door, m (default 0.5)");
-  app.add_option("--height", a->height, "sensor height above the container floor, m (default 1.1965, mid height)");
+  app.add_option("--distance", a->distance, "sensor distance outside the container door, m");
+  app.add_option("--height", a->height, "sensor height above the container floor, m (by default mid height)");
   app.add_option("--position", a->position, "sensor position X Y Z in the scene's frame (overrides --distance, --height)")
       ->expected(3);
   app.add_option("--look-at", a->look_at, "point X Y Z the sensor looks at (default: straight into the container, +x)")
@@ -130,7 +131,7 @@ Action addScan(CLI::App& app) {
   app.add_option("--fov", a->fov, "field of view H V, degrees")->expected(2);
   app.add_option("--resolution", a->resolution, "rays across and down, COLS ROWS")->expected(2);
   app.add_option("--resolution-scale", a->resolution_scale, "multiply the sensor's resolution (e.g. 0.25 for tests)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive());
   app.add_option("--max-range", a->max_range, "maximum range, m");
   app.add_option("--min-range", a->min_range, "minimum range, m");
   app.add_option("--noise", a->noise, "range noise sigma = A + B d + C d^2 (m), give A [B [C]]")->expected(1, 3);
@@ -138,14 +139,14 @@ Action addScan(CLI::App& app) {
                  "dropout below LO, full return above HI, of rho cos(theta) (d_ref / d)^2")
       ->expected(2);
   app.add_option("--reflectivity", a->reflectivity, "reflectivity of objects without a material (default 0.7)")
-      ->check(CLI::Range(0.0, 1.0));
+      ->check(between(0.0, 1.0));
   app.add_option("--surface-spacing", a->surface_spacing,
-                 "grid spacing of the visible-fraction estimate on object surfaces, m (default 0.01)")
-      ->check(CLI::PositiveNumber);
+                 "grid spacing of the visible-fraction estimate on object surfaces, m")
+      ->check(positive());
   app.add_flag("--no-visibility", a->no_visibility, "skip the visible fractions");
   app.add_flag("--static-visibility", a->static_visibility, "visible fractions of static objects too");
-  app.add_option("--threads", a->threads, "ray casting threads (default all cores; same result)")
-      ->check(CLI::NonNegativeNumber);
+  app.add_option("--threads", a->threads, "ray casting threads (0: all cores; same result)")
+      ->check(nonNegative());
   return [a] {
     ScanOptions options;
     options.sensor = buildSensor(*a);

@@ -2,6 +2,7 @@
 // simulation, and the agreement of the analysis with it (thesis §4.3.1, §5.5).
 #include "analysis_options.hpp"
 #include "commands.hpp"
+#include "option_checks.hpp"
 #include "progress_bar.hpp"
 
 #include <unpile/core/error.hpp>
@@ -67,35 +68,34 @@ struct OracleFlags {
 
 void addOracleOptions(CLI::App& app, OracleFlags& f) {
   OracleOptions& o = f.options;
-  app.add_option("--duration", o.duration, "simulated seconds after each removal (default 2)")
-      ->check(CLI::PositiveNumber);
+  app.add_option("--duration", o.duration, "simulated seconds after each removal")
+      ->check(positive());
   app.add_option("--translation-threshold", o.translation_threshold,
-                 "an object moved when its centre of mass deviates more than this from the control run, m "
-                 "(default 0.02)")
-      ->check(CLI::PositiveNumber);
+                 "an object moved when its centre of mass deviates more than this from the control run, m")
+      ->check(positive());
   app.add_option("--rotation-threshold-deg", o.rotation_threshold_deg,
-                 "... or it turned more than this against the control run, degrees (default 5)")
-      ->check(CLI::PositiveNumber);
+                 "... or it turned more than this against the control run, degrees")
+      ->check(positive());
   app.add_option("--runs", o.runs,
                  "majority vote over this many runs, each after the first from poses perturbed by up to "
-                 "--perturbation (default 1: one run)")
-      ->check(CLI::Range(1, 99));
+                 "--perturbation (1: one run)")
+      ->check(between(1, 99));
   app.add_option("--perturbation", o.perturbation,
-                 "largest pose perturbation of the extra runs, m and rad (default 1e-4)")
-      ->check(CLI::Range(0.0, 0.01));
-  app.add_option("--sample-interval", o.sample_interval, "poses are compared every this many seconds (default 0.05)")
-      ->check(CLI::PositiveNumber);
+                 "largest pose perturbation of the extra runs, m and rad")
+      ->check(between(0.0, 0.01));
+  app.add_option("--sample-interval", o.sample_interval, "poses are compared every this many seconds")
+      ->check(positive());
   app.add_flag("--full-duration", f.full_duration,
                "always simulate the whole duration (default: stop a run once everything is at rest again)");
   app.add_option("--time-step", o.physics.time_step, "physics time step, s (default 1/240)")
-      ->check(CLI::Range(1e-5, 0.1));
-  app.add_option("--solver-iterations", o.physics.solver_iterations, "Bullet solver iterations (default 30)")
-      ->check(CLI::PositiveNumber);
+      ->check(between(1e-5, 0.1));
+  app.add_option("--solver-iterations", o.physics.solver_iterations, "Bullet solver iterations")
+      ->check(positive());
   app.add_option("--contact-normal", f.contact_normal,
                  "contact normals: sat (default: unpile's exact SAT), gjk-epa or bullet-sat (Bullet's; slow)")
       ->check(CLI::IsMember({"sat", "gjk-epa", "bullet-sat"}));
-  app.add_option("--threads", o.threads, "worlds simulated in parallel (default: all cores)")
-      ->check(CLI::NonNegativeNumber);
+  app.add_option("--threads", o.threads, "worlds simulated in parallel (0: all cores)")
+      ->check(nonNegative());
   app.add_flag("--progress", f.progress, "show a progress bar on stderr even when it is not a terminal");
 }
 
@@ -216,11 +216,11 @@ Action addGenerate(CLI::App& app) {
       "friction coefficient of each object",
   };
   app.add_option("--kind", *kind,
-                 "box, cylinder, barrel or mix (equal shares); with --count also a comma list or all (default box)");
+                 "box, cylinder, barrel or mix (equal shares); with --count also a comma list or all");
   app.add_option("--objects", *objects,
-                 "objects per pile (default 20); with --count also a list N1,N2,... (cycled by seed) or MIN:MAX "
+                 "objects per pile; with --count also a list N1,N2,... (cycled by seed) or MIN:MAX "
                  "(drawn from the seed)");
-  app.add_option("--seed", opts->seed, "random seed; with --count the first seed (default 1)");
+  app.add_option("--seed", opts->seed, "random seed; with --count the first seed");
   app.add_option("--container", *container, "iso20 (default; ISO 20-foot container), floor or pallet (EUR pallet)")
       ->check(CLI::IsMember({"iso20", "floor", "pallet"}));
   app.add_flag("--upright", opts->upright, "drop objects with a random yaw only (default: random orientation)");
@@ -229,40 +229,42 @@ Action addGenerate(CLI::App& app) {
     app.add_option(f.name, f.text, std::string(interval_help[k]) + ", MIN:MAX or one value (default " +
                                        showInterval(*f.target) + ")");
   }
-  app.add_option("--segments", opts->segments, "polygon edges of cylinders and barrels (default 36)")
-      ->check(CLI::Range(3, 4096));
-  app.add_option("--base-friction", opts->base_friction, "friction of floor, walls and pallet (default 0.5)")
-      ->check(CLI::NonNegativeNumber);
+  app.add_option("--segments", opts->segments, "polygon edges of cylinders and barrels")
+      ->check(between(3, 4096));
+  app.add_option("--base-friction", opts->base_friction, "friction of floor, walls and pallet")
+      ->check(nonNegative());
   app.add_option("--time-step", opts->physics.time_step, "physics time step, s (default 1/240)")
-      ->check(CLI::Range(1e-5, 0.1));
-  app.add_option("--solver-iterations", opts->physics.solver_iterations, "Bullet solver iterations (default 30)")
-      ->check(CLI::PositiveNumber);
+      ->check(between(1e-5, 0.1));
+  app.add_option("--solver-iterations", opts->physics.solver_iterations, "Bullet solver iterations")
+      ->check(positive());
   app.add_option("--contact-normal", *contact_normal,
                  "contact normals: sat (default: unpile's exact SAT), gjk-epa or bullet-sat (Bullet's; slow)")
       ->check(CLI::IsMember({"sat", "gjk-epa", "bullet-sat"}));
   app.add_option("--rest-speed", opts->rest.linear_speed,
-                 "at rest when no object moved faster than this on average, m/s (default 0.01)")
-      ->check(CLI::PositiveNumber);
+                 "at rest when no object moved faster than this on average, m/s")
+      ->check(positive());
   app.add_option("--rest-angular-deg", opts->rest.angular_speed_deg,
-                 "... nor turned faster than this, deg/s (default 3)")
-      ->check(CLI::PositiveNumber);
-  app.add_option("--rest-time", opts->rest.hold_time, "... over the last this many seconds (default 0.5)")
-      ->check(CLI::NonNegativeNumber);
+                 "... nor turned faster than this, deg/s")
+      ->check(positive());
+  app.add_option("--rest-time", opts->rest.hold_time, "... over the last this many seconds")
+      ->check(nonNegative());
   app.add_option("--settle-time", opts->settle_time,
-                 "longest final settling, s; a pile not at rest by then is reported as not settled (default 30)")
-      ->check(CLI::PositiveNumber);
-  app.add_option("--batch-time", opts->batch_time, "longest wait for one dropped batch, s (default 4)")
-      ->check(CLI::PositiveNumber);
-  app.add_option("--drop-gap", opts->drop_gap, "clearance between dropped objects and the pile, m (default 0.03)")
-      ->check(CLI::NonNegativeNumber);
+                 "longest final settling, s; a pile not at rest by then is reported as not settled")
+      ->check(positive());
+  app.add_option("--batch-time", opts->batch_time, "longest wait for one dropped batch, s")
+      ->check(positive());
+  app.add_option("--drop-gap", opts->drop_gap, "clearance between dropped objects and the pile, m")
+      ->check(nonNegative());
   app.add_option("--out", *out, "write the pile here instead of stdout");
-  app.add_option("--count", *count, "dataset: this many piles per kind, seeds --seed, --seed + 1, ...")
-      ->check(CLI::PositiveNumber);
+  app.add_option("--count", *count,
+                 "dataset: this many piles per kind, seeds --seed, --seed + 1, ... (default: one pile)")
+      ->check(positive())
+      ->default_str("");  // 0 stands for "no dataset", not a count to show
   app.add_option("--seed-range", *seed_range, "dataset: the seeds A, ..., B-1 (A:B; instead of --seed/--count)");
   app.add_option("--out-dir", *out_dir, "dataset: folder for the piles and index.json");
   app.add_flag("--resume", *resume, "dataset: keep piles already in the folder's index");
-  app.add_option("--threads", *threads, "dataset: piles generated in parallel (default: all cores)")
-      ->check(CLI::NonNegativeNumber);
+  app.add_option("--threads", *threads, "dataset: piles generated in parallel (0: all cores)")
+      ->check(nonNegative());
   app.add_flag("--progress", *progress, "show a progress bar on stderr even when it is not a terminal");
 
   return [=] {
@@ -302,10 +304,10 @@ Action addGenerate(CLI::App& app) {
       if (sizes.list.size() != 1) badOption("--objects", "one number per pile (lists need --count or --out-dir)");
       o.kind = kinds.front();
       o.objects = sizes.list.front();
-      ProgressBar bar(*progress, "settling");
+      ProgressBar bar(*progress, "generate", "objects dropped");
       o.progress = [&](int dropped, int total, double t) {
         char note[64];
-        std::snprintf(note, sizeof note, "dropped, t = %.1f s", t);
+        std::snprintf(note, sizeof note, "t = %.1f s", t);
         bar.update(dropped, total, note);
       };
       const GeneratedPile pile = generatePile(o);
@@ -341,7 +343,7 @@ Action addGenerate(CLI::App& app) {
       d.first_seed = o.seed;
       d.end_seed = o.seed + static_cast<std::uint64_t>(*count > 0 ? *count : 1);
     }
-    ProgressBar bar(*progress, "piles");
+    ProgressBar bar(*progress, "generate", "piles");
     d.progress = [&](int done, int total, const std::string& file) { bar.update(done, total, file); };
     const nlohmann::json index = writeDataset(d);
     bar.finish();
@@ -367,13 +369,16 @@ Action addOracle(CLI::App& app) {
   auto analysis = std::make_shared<AnalysisFlags>();
   app.add_option("scene", *scene, "settled scene file, or - for stdin")->required();
   app.add_option("--out", *out, "write the report here instead of stdout");
-  app.add_flag("--agree", *agree, "also run analyze (local and cascade) and report the agreement, as `unpile agree`");
-  app.add_option("--format", *format, "with --agree: json (default) or table")->check(CLI::IsMember({"json", "table"}));
+  CLI::Option* agree_flag = app.add_flag(
+      "--agree", *agree, "also run analyze (local and cascade) and report the agreement, as `unpile agree`");
+  app.add_option("--format", *format, "with --agree: json or table")
+      ->check(CLI::IsMember({"json", "table"}))
+      ->needs(agree_flag);  // the oracle report itself is JSON only: a format without --agree is a mistake
   addOracleOptions(app, *flags);
   addAnalysisOptions(app, *analysis, false);
   return [=] {
     OracleOptions o = resolved(*flags);
-    ProgressBar bar(flags->progress, "removals");
+    ProgressBar bar(flags->progress, "oracle", "simulations");
     o.progress = [&](int done, int total) { bar.update(done, total); };
     if (*agree) {
       const std::vector<PileAgreement> piles = {agreeOne(*scene, resolved(*analysis), o)};
@@ -408,12 +413,12 @@ Action addAgree(CLI::App& app) {
   app.add_option("--verify", *verify,
                  "verify the K best candidates of each analysis by simulation, as `analyze --verify K` does "
                  "(the oracle's own simulator: an upper bound of what verifying buys)")
-      ->check(CLI::Range(0, 10000));
+      ->check(between(0, 10000));
   app.add_option("--oracle-dir", *oracle_dir,
                  "reuse the oracle reports in this folder (PILE.oracle.json, as `unpile oracle` writes them) and "
                  "write there the ones that are missing: judging another analysis then simulates nothing");
-  app.add_option("--max-listed", *listed, "table: disagreements listed per analysis (default 200)")
-      ->check(CLI::NonNegativeNumber);
+  app.add_option("--max-listed", *listed, "table: disagreements listed per analysis")
+      ->check(nonNegative());
   addOracleOptions(app, *flags);
   addAnalysisOptions(app, *analysis, false);
   return [=] {
@@ -430,12 +435,23 @@ Action addAgree(CLI::App& app) {
     } else {
       const std::vector<std::string> scenes = expandScenes(*inputs);
       OracleOptions o = resolved(*flags);
-      ProgressBar bar(flags->progress, "piles");
-      for (size_t k = 0; k < scenes.size(); ++k) {
-        bar.update(static_cast<long>(k), static_cast<long>(scenes.size()), scenes[k]);
+      ProgressBar bar(flags->progress, "agree", "piles");
+      const long n = static_cast<long>(scenes.size());
+      long removals = 0;  // judged in the piles done
+      for (long k = 0; k < n; ++k) {
+        const std::string name = std::filesystem::path(scenes[k]).filename().string();
+        auto show = [&, k](long in_pile, double pile_fraction) {
+          bar.update(k, n, std::to_string(removals + in_pile) + " removals, " + name, (k + pile_fraction) / n);
+        };
+        show(0, 0.0);
+        // The oracle counts its simulations (a control and one per removal, per run).
+        o.progress = [&show, runs = o.runs](int done, int total) {
+          show(static_cast<long>(done) * (total / runs - 1) / total, static_cast<double>(done) / total);
+        };
         piles.push_back(agreeOne(scenes[k], resolved(*analysis), o, *oracle_dir, *verify));
+        removals += piles.back().local.removal.total();
       }
-      bar.update(static_cast<long>(scenes.size()), static_cast<long>(scenes.size()));
+      bar.update(n, n, std::to_string(removals) + " removals");
       bar.finish();
     }
     if (*format == "table") writeText(agreementTable(piles, *listed), *out);

@@ -144,6 +144,26 @@ std::string costTable(const SceneDocument& doc, const SceneAnalysis& a) {
   return out.str();
 }
 
+std::string planTable(const SceneDocument& doc, const Plan& plan) {
+  const Scene& scene = doc.scene;
+  int width = 6;  // "remove"
+  for (const PlanStep& s : plan.steps) width = std::max(width, static_cast<int>(scene.objects[s.object].id.size()));
+  std::ostringstream out;
+  out << format("step  %-*s  cost  %-*s  moves\n", width, "remove", width, "hold");
+  for (size_t k = 0; k < plan.steps.size(); ++k) {
+    const PlanStep& s = plan.steps[k];
+    const std::string held = s.hold ? scene.objects[*s.hold].id : "-";
+    out << format("%4d  %-*s  %4d  %-*s  ", static_cast<int>(k + 1), width, scene.objects[s.object].id.c_str(), s.cost,
+                  width, held.c_str())
+        << idList(scene, s.moved) << "\n";
+  }
+  out << "outcome: " << toString(plan.outcome);
+  if (plan.complete) out << format(", all %d movable objects removed", scene.movableCount());
+  if (!plan.note.empty()) out << ": " << plan.note;
+  out << "\n";
+  return out.str();
+}
+
 std::string refineSummary(const SceneDocument& doc, const RefineResult& r) {
   std::string s = format("%s: %d objects (%d movable), %d inter-penetrating pairs\n", doc.name.c_str(),
                          static_cast<int>(doc.scene.objects.size()), doc.scene.movableCount(), r.initial_overlaps);

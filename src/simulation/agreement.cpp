@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -36,9 +37,18 @@ Confusion& Confusion::operator+=(const Confusion& c) {
   return *this;
 }
 
-double Confusion::accuracy() const { return total() ? static_cast<double>(tp + tn) / total() : 1.0; }
-double Confusion::precision() const { return tp + fp ? static_cast<double>(tp) / (tp + fp) : 1.0; }
-double Confusion::recall() const { return tp + fn ? static_cast<double>(tp) / (tp + fn) : 1.0; }
+namespace {
+
+std::optional<double> ratio(long numerator, long denominator) {
+  if (denominator == 0) return std::nullopt;
+  return static_cast<double>(numerator) / static_cast<double>(denominator);
+}
+
+}  // namespace
+
+std::optional<double> Confusion::accuracy() const { return ratio(tp + tn, total()); }
+std::optional<double> Confusion::precision() const { return ratio(tp, tp + fp); }
+std::optional<double> Confusion::recall() const { return ratio(tp, tp + fn); }
 
 namespace {
 
@@ -134,9 +144,16 @@ AnalysisAgreement compareOne(const Scene& scene, const SceneAnalysis& analysis, 
   return a;
 }
 
+nlohmann::json rateJson(const std::optional<double>& rate) { return rate ? nlohmann::json(*rate) : nlohmann::json(); }
+
 nlohmann::json confusionJson(const Confusion& c) {
-  return {{"tp", c.tp}, {"fp", c.fp}, {"fn", c.fn}, {"tn", c.tn},
-          {"accuracy", c.accuracy()}, {"precision", c.precision()}, {"recall", c.recall()}};
+  return {{"tp", c.tp},
+          {"fp", c.fp},
+          {"fn", c.fn},
+          {"tn", c.tn},
+          {"accuracy", rateJson(c.accuracy())},
+          {"precision", rateJson(c.precision())},
+          {"recall", rateJson(c.recall())}};
 }
 
 Confusion confusionFromJson(const nlohmann::json& j) {
@@ -238,6 +255,9 @@ std::string fixed(double v, int digits = 3) {
   std::snprintf(buf, sizeof buf, "%.*f", digits, v);
   return buf;
 }
+
+// A rate in a table; "-" where it is 0/0.
+std::string fixed(const std::optional<double>& rate) { return rate ? fixed(*rate) : "-"; }
 
 std::string pad(const std::string& s, size_t width, bool right = true) {
   if (s.size() >= width) return s;

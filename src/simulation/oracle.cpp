@@ -203,7 +203,12 @@ OracleResult runOracle(const Scene& scene, const OracleOptions& o) {
       throw std::invalid_argument("oracle: removal " + std::to_string(i) + " is not a movable object");
   if (o.runs == 1) return runOnce(scene, o);
   std::vector<OracleResult> runs;
-  for (int r = 0; r < o.runs; ++r) runs.push_back(runOnce(r == 0 ? scene : perturbed(scene, o.perturbation, r), o));
+  for (int r = 0; r < o.runs; ++r) {
+    OracleOptions one = o;  // progress over all the runs, not restarting with each
+    if (o.progress)
+      one.progress = [&o, r](int done, int total) { o.progress(r * total + done, o.runs * total); };
+    runs.push_back(runOnce(r == 0 ? scene : perturbed(scene, o.perturbation, r), one));
+  }
   const int n = static_cast<int>(scene.objects.size());
   OracleResult result = runs[0];  // final poses and simulated times of the unperturbed run
   std::vector<const std::vector<int>*> control;

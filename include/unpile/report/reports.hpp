@@ -16,6 +16,9 @@ nlohmann::json planJson(const SceneDocument& doc, const Plan& plan);
 
 // The movable objects grouped by removal cost, cheapest first (thesis Table 5.5).
 std::string costTable(const SceneDocument& doc, const SceneAnalysis& analysis);
+// The unloading steps in order (removed object, cost, the one a second arm holds,
+// what the last step of a plan that stops would move), then the outcome.
+std::string planTable(const SceneDocument& doc, const Plan& plan);
 std::string refineSummary(const SceneDocument& doc, const RefineResult& result);
 std::string runSummary(const SceneDocument& doc, const RefineResult& refined, const Scene& consistent,
                        const SceneAnalysis& analysis, const Plan& plan);

@@ -12,6 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,9 +26,11 @@ struct Confusion {
   void add(bool analysis, bool oracle);
   Confusion& operator+=(const Confusion& c);
   long total() const { return tp + fp + fn + tn; }
-  double accuracy() const;   // (tp + tn) / total; 1 when empty
-  double precision() const;  // tp / (tp + fp); 1 when nothing predicted
-  double recall() const;     // tp / (tp + fn); 1 when nothing to find
+  // Rates; none where they are 0/0 (nothing counted, nothing predicted positive,
+  // nothing to find): undefined, not perfect.
+  std::optional<double> accuracy() const;   // (tp + tn) / total
+  std::optional<double> precision() const;  // tp / (tp + fp)
+  std::optional<double> recall() const;     // tp / (tp + fn)
 };
 
 // Why an ordered pair (Z, X) disagrees: a first sorting of each case from what
@@ -83,7 +86,8 @@ PileAgreement comparePile(const std::string& scene_name, const std::string& kind
                           const SceneAnalysis& local, const SceneAnalysis& cascade, const OracleResult& oracle,
                           const OracleOptions& oracle_options = {});
 
-// Report: per-pile records, totals, and totals by kind and by size. Totals are
+// Report: per-pile records, totals, and totals by kind and by size (rates that
+// are 0/0 are null). Totals are
 // always recomputed from the per-pile records, so reports merge by
 // concatenating their "piles" (agreementFromJson).
 nlohmann::json agreementJson(const std::vector<PileAgreement>& piles);

@@ -47,7 +47,8 @@ struct OracleOptions {
   double perturbation = 1e-4;
   int threads = 0;          // worlds run in parallel; 0: all hardware threads
   bool reuse_world = true;  // false: build a new world for every run (for testing reuse)
-  // Called after each finished run (control included), from any thread, serialised.
+  // Called after each finished simulation (the control's included), counted over
+  // all `runs`, from any thread, serialised.
   std::function<void(int done, int total)> progress;
 };
 
