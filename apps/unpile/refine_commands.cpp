@@ -80,9 +80,11 @@ Action addRefine(CLI::App& app) {
     // Overlaps left within the budget are a result, not a failure: the scene is
     // written, the report says "success": false, and the user is told once.
     if (!result.success)
-      std::fprintf(stderr, "unpile refine: %s: not resolved, %d pairs still overlap (total depth %.4f m) after %d %s\n",
-                   doc.name.c_str(), result.remaining_overlaps, result.remaining_depth, result.nodes,
-                   result.method == RefineMethod::kSlp ? "LPs" : "nodes");
+      std::fprintf(stderr,
+                   "unpile refine: %s: overlaps remain (%d of %d pairs, total depth %.4f m) after %d %s; "
+                   "the scene is written with \"success\": false\n",
+                   doc.name.c_str(), result.remaining_overlaps, result.initial_overlaps, result.remaining_depth,
+                   result.nodes, result.method == RefineMethod::kSlp ? "LPs" : "nodes");
     return 0;
   };
 }

@@ -32,6 +32,14 @@ inline std::string slurp(const fs::path& path) {
   return s.str();
 }
 
+// The lines of a text, without their line ends.
+inline std::vector<std::string> lines(const std::string& text) {
+  std::vector<std::string> out;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) out.push_back(line);
+  return out;
+}
+
 struct Result {
   int status = -1;
   std::string out, err;
@@ -64,6 +72,12 @@ class Cli : public ::testing::Test {
   }
 
   fs::path path(const std::string& name) const { return dir_ / name; }
+
+  // Writes `text` to a file in the temporary directory; returns its path.
+  std::string write(const std::string& name, const std::string& text) const {
+    std::ofstream(path(name), std::ios::binary) << text;
+    return path(name).string();
+  }
 
   // Files in the temporary directory (to see that nothing was written).
   std::vector<std::string> files() const {

@@ -54,10 +54,28 @@ TEST(Confusion, Rates) {
   c.add(false, false);
   c.add(false, false);
   EXPECT_EQ(c.total(), 5);
-  EXPECT_DOUBLE_EQ(c.accuracy(), 0.6);
-  EXPECT_DOUBLE_EQ(c.precision(), 0.5);
-  EXPECT_DOUBLE_EQ(c.recall(), 0.5);
-  EXPECT_DOUBLE_EQ(Confusion{}.accuracy(), 1.0);
+  EXPECT_DOUBLE_EQ(*c.accuracy(), 0.6);
+  EXPECT_DOUBLE_EQ(*c.precision(), 0.5);
+  EXPECT_DOUBLE_EQ(*c.recall(), 0.5);
+}
+
+// 0/0 is undefined, not perfect: nothing counted, nothing predicted positive,
+// nothing to find.
+TEST(Confusion, RatesOfNothingAreUndefined) {
+  EXPECT_FALSE(Confusion{}.accuracy());
+  Confusion negatives;  // all negative: no precision, no recall
+  negatives.add(false, false);
+  EXPECT_DOUBLE_EQ(*negatives.accuracy(), 1.0);
+  EXPECT_FALSE(negatives.precision());
+  EXPECT_FALSE(negatives.recall());
+  Confusion missed;  // nothing predicted, something to find: recall 0, precision undefined
+  missed.add(false, true);
+  EXPECT_FALSE(missed.precision());
+  EXPECT_DOUBLE_EQ(*missed.recall(), 0.0);
+  Confusion alarm;  // predicted, nothing to find: precision 0, recall undefined
+  alarm.add(true, false);
+  EXPECT_DOUBLE_EQ(*alarm.precision(), 0.0);
+  EXPECT_FALSE(alarm.recall());
 }
 
 TEST(Agreement, CountsRemovalsAndOrderedPairs) {
@@ -99,7 +117,7 @@ TEST(Agreement, MissedRemovalIsAFalseNegative) {
   EXPECT_EQ(p.local.removal.fn, 2);
   EXPECT_EQ(p.local.removal.tn, 1);
   EXPECT_EQ(p.local.pair.fn, 2);
-  EXPECT_DOUBLE_EQ(p.local.removal.recall(), 0.0);
+  EXPECT_DOUBLE_EQ(*p.local.removal.recall(), 0.0);
 }
 
 // Removal outcomes with each object's deviation from the control run.
