@@ -145,8 +145,7 @@ Action addScan(CLI::App& app) {
       ->check(positive());
   app.add_flag("--no-visibility", a->no_visibility, "skip the visible fractions");
   app.add_flag("--static-visibility", a->static_visibility, "visible fractions of static objects too");
-  app.add_option("--threads", a->threads, "ray casting threads (0: all cores; same result)")
-      ->check(nonNegative());
+  app.add_option("--threads", a->threads, "ray casting threads (0: all cores; same result)")->check(nonNegative());
   return [a] {
     ScanOptions options;
     options.sensor = buildSensor(*a);

@@ -68,8 +68,7 @@ struct OracleFlags {
 
 void addOracleOptions(CLI::App& app, OracleFlags& f) {
   OracleOptions& o = f.options;
-  app.add_option("--duration", o.duration, "simulated seconds after each removal")
-      ->check(positive());
+  app.add_option("--duration", o.duration, "simulated seconds after each removal")->check(positive());
   app.add_option("--translation-threshold", o.translation_threshold,
                  "an object moved when its centre of mass deviates more than this from the control run, m")
       ->check(positive());
@@ -87,15 +86,12 @@ void addOracleOptions(CLI::App& app, OracleFlags& f) {
       ->check(positive());
   app.add_flag("--full-duration", f.full_duration,
                "always simulate the whole duration (default: stop a run once everything is at rest again)");
-  app.add_option("--time-step", o.physics.time_step, "physics time step, s (default 1/240)")
-      ->check(between(1e-5, 0.1));
-  app.add_option("--solver-iterations", o.physics.solver_iterations, "Bullet solver iterations")
-      ->check(positive());
+  app.add_option("--time-step", o.physics.time_step, "physics time step, s (default 1/240)")->check(between(1e-5, 0.1));
+  app.add_option("--solver-iterations", o.physics.solver_iterations, "Bullet solver iterations")->check(positive());
   app.add_option("--contact-normal", f.contact_normal,
                  "contact normals: sat (default: unpile's exact SAT), gjk-epa or bullet-sat (Bullet's; slow)")
       ->check(CLI::IsMember({"sat", "gjk-epa", "bullet-sat"}));
-  app.add_option("--threads", o.threads, "worlds simulated in parallel (0: all cores)")
-      ->check(nonNegative());
+  app.add_option("--threads", o.threads, "worlds simulated in parallel (0: all cores)")->check(nonNegative());
   app.add_flag("--progress", f.progress, "show a progress bar on stderr even when it is not a terminal");
 }
 
@@ -229,14 +225,11 @@ Action addGenerate(CLI::App& app) {
     app.add_option(f.name, f.text, std::string(interval_help[k]) + ", MIN:MAX or one value (default " +
                                        showInterval(*f.target) + ")");
   }
-  app.add_option("--segments", opts->segments, "polygon edges of cylinders and barrels")
-      ->check(between(3, 4096));
-  app.add_option("--base-friction", opts->base_friction, "friction of floor, walls and pallet")
-      ->check(nonNegative());
+  app.add_option("--segments", opts->segments, "polygon edges of cylinders and barrels")->check(between(3, 4096));
+  app.add_option("--base-friction", opts->base_friction, "friction of floor, walls and pallet")->check(nonNegative());
   app.add_option("--time-step", opts->physics.time_step, "physics time step, s (default 1/240)")
       ->check(between(1e-5, 0.1));
-  app.add_option("--solver-iterations", opts->physics.solver_iterations, "Bullet solver iterations")
-      ->check(positive());
+  app.add_option("--solver-iterations", opts->physics.solver_iterations, "Bullet solver iterations")->check(positive());
   app.add_option("--contact-normal", *contact_normal,
                  "contact normals: sat (default: unpile's exact SAT), gjk-epa or bullet-sat (Bullet's; slow)")
       ->check(CLI::IsMember({"sat", "gjk-epa", "bullet-sat"}));
@@ -246,13 +239,11 @@ Action addGenerate(CLI::App& app) {
   app.add_option("--rest-angular-deg", opts->rest.angular_speed_deg,
                  "... nor turned faster than this, deg/s")
       ->check(positive());
-  app.add_option("--rest-time", opts->rest.hold_time, "... over the last this many seconds")
-      ->check(nonNegative());
+  app.add_option("--rest-time", opts->rest.hold_time, "... over the last this many seconds")->check(nonNegative());
   app.add_option("--settle-time", opts->settle_time,
                  "longest final settling, s; a pile not at rest by then is reported as not settled")
       ->check(positive());
-  app.add_option("--batch-time", opts->batch_time, "longest wait for one dropped batch, s")
-      ->check(positive());
+  app.add_option("--batch-time", opts->batch_time, "longest wait for one dropped batch, s")->check(positive());
   app.add_option("--drop-gap", opts->drop_gap, "clearance between dropped objects and the pile, m")
       ->check(nonNegative());
   app.add_option("--out", *out, "write the pile here instead of stdout");
@@ -263,8 +254,7 @@ Action addGenerate(CLI::App& app) {
   app.add_option("--seed-range", *seed_range, "dataset: the seeds A, ..., B-1 (A:B; instead of --seed/--count)");
   app.add_option("--out-dir", *out_dir, "dataset: folder for the piles and index.json");
   app.add_flag("--resume", *resume, "dataset: keep piles already in the folder's index");
-  app.add_option("--threads", *threads, "dataset: piles generated in parallel (0: all cores)")
-      ->check(nonNegative());
+  app.add_option("--threads", *threads, "dataset: piles generated in parallel (0: all cores)")->check(nonNegative());
   app.add_flag("--progress", *progress, "show a progress bar on stderr even when it is not a terminal");
 
   return [=] {
@@ -417,8 +407,7 @@ Action addAgree(CLI::App& app) {
   app.add_option("--oracle-dir", *oracle_dir,
                  "reuse the oracle reports in this folder (PILE.oracle.json, as `unpile oracle` writes them) and "
                  "write there the ones that are missing: judging another analysis then simulates nothing");
-  app.add_option("--max-listed", *listed, "table: disagreements listed per analysis")
-      ->check(nonNegative());
+  app.add_option("--max-listed", *listed, "table: disagreements listed per analysis")->check(nonNegative());
   addOracleOptions(app, *flags);
   addAnalysisOptions(app, *analysis, false);
   return [=] {

@@ -87,9 +87,8 @@ PileAgreement comparePile(const std::string& scene_name, const std::string& kind
                           const OracleOptions& oracle_options = {});
 
 // Report: per-pile records, totals, and totals by kind and by size (rates that
-// are 0/0 are null). Totals are
-// always recomputed from the per-pile records, so reports merge by
-// concatenating their "piles" (agreementFromJson).
+// are 0/0 are null). Totals are always recomputed from the per-pile records, so
+// reports merge by concatenating their "piles" (agreementFromJson).
 nlohmann::json agreementJson(const std::vector<PileAgreement>& piles);
 std::vector<PileAgreement> agreementFromJson(const nlohmann::json& report);  // throws std::invalid_argument
 // Confusion matrices and rates per analysis, a summary by kind and size, and the
