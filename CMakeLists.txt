@@ -9,9 +9,12 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 add_compile_options(-Wall -Wextra -Wpedantic)
+# The static module libraries are also linked into the Python extension (a shared object).
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 option(UNPILE_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(UNPILE_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(UNPILE_BUILD_PYTHON "Build the Python module (pybind11, numpy)" ON)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
@@ -110,3 +113,8 @@ add_executable(make_stacked_pile tools/make_stacked_pile.cpp)
 target_link_libraries(make_stacked_pile PRIVATE unpile CLI11::CLI11)
 
 add_subdirectory(examples)
+
+# After enable_testing(): python/ registers its pytest suite with ctest.
+if(UNPILE_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()

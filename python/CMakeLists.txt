@@ -1,0 +1,48 @@
+# The Python module `unpile`: a package directory assembled in the build tree
+# (build/python/unpile: __init__.py and the _unpile extension), importable with
+# PYTHONPATH=build/python, and installed into the interpreter's site-packages.
+
+# Debian's interpreter has numpy and pybind11; a pyenv or venv python3 first on
+# PATH usually has neither.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python interpreter the module is built for")
+endif()
+find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module NumPy)
+find_package(pybind11 CONFIG REQUIRED)
+
+# site-packages relative to the install prefix: Debian's python searches
+# /usr/local/lib/python3.X/dist-packages, so `--prefix /usr/local` lands there.
+execute_process(
+  COMMAND ${Python3_EXECUTABLE} -c
+          "import os, sysconfig; print(os.path.relpath(sysconfig.get_path('platlib'), sysconfig.get_path('data')))"
+  OUTPUT_VARIABLE unpile_default_python_dir OUTPUT_STRIP_TRAILING_WHITESPACE COMMAND_ERROR_IS_FATAL ANY)
+set(UNPILE_PYTHON_INSTALL_DIR "${unpile_default_python_dir}" CACHE STRING
+    "where `cmake --install` puts the unpile package, relative to the install prefix")
+
+set(package_dir ${CMAKE_BINARY_DIR}/python/unpile)
+
+pybind11_add_module(_unpile
+  src/module.cpp src/json_convert.cpp src/scene_bindings.cpp src/analysis_bindings.cpp
+  src/simulation_bindings.cpp src/scan_bindings.cpp)
+target_link_libraries(_unpile PRIVATE unpile)
+set_target_properties(_unpile PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${package_dir})
+target_compile_definitions(_unpile PRIVATE UNPILE_VERSION="${PROJECT_VERSION}")
+
+file(GLOB package_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unpile/*.py)
+foreach(source ${package_sources})
+  get_filename_component(name ${source} NAME)
+  configure_file(${source} ${package_dir}/${name} COPYONLY)
+endforeach()
+
+install(TARGETS _unpile LIBRARY DESTINATION ${UNPILE_PYTHON_INSTALL_DIR}/unpile)
+install(FILES ${package_sources} DESTINATION ${UNPILE_PYTHON_INSTALL_DIR}/unpile)
+
+if(UNPILE_BUILD_TESTS)
+  set(test_environment "PYTHONPATH=${CMAKE_BINARY_DIR}/python" "UNPILE_BINARY=$<TARGET_FILE:unpile_cli>")
+  add_test(NAME python_tests
+           COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/tests/python)
+  add_test(NAME python_example_plan_pile
+           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/python/plan_pile.py
+                   ${PROJECT_SOURCE_DIR}/examples/boxes20_detected.json)
+  set_tests_properties(python_tests python_example_plan_pile PROPERTIES ENVIRONMENT "${test_environment}")
+endif()

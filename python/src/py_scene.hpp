@@ -1,0 +1,47 @@
+#pragma once
+// The scene as Python holds it, and what the binding files share.
+#include <unpile/io/scene_io.hpp>
+
+#include <pybind11/pybind11.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace unpile::python {
+
+// A scene document. Edits rewrite its JSON and read it again with the library's
+// reader, so validation and error messages are the reader's and a failed edit
+// leaves the scene as it was. Results keep the document they were computed on
+// (shared, never changed: an edit makes a new one).
+class PyScene {
+ public:
+  explicit PyScene(SceneDocument doc) : doc_(std::make_shared<const SceneDocument>(std::move(doc))) {}
+
+  const SceneDocument& doc() const { return *doc_; }
+  std::shared_ptr<const SceneDocument> shared() const { return doc_; }
+  void reread(const nlohmann::json& json) { doc_ = std::make_shared<const SceneDocument>(parseScene(json, doc_->name)); }
+
+ private:
+  std::shared_ptr<const SceneDocument> doc_;
+};
+
+inline std::vector<std::string> idsOf(const Scene& scene, const std::vector<int>& objects) {
+  std::vector<std::string> ids;
+  for (int i : objects) ids.push_back(scene.objects[i].id);
+  return ids;
+}
+
+// The scene index of `id`; KeyError when there is none.
+inline int indexOf(const Scene& scene, const std::string& id) {
+  const std::optional<int> i = scene.find(id);
+  if (!i) throw pybind11::key_error("no object '" + id + "' in the scene");
+  return *i;
+}
+
+void bindScene(pybind11::module_& m);
+void bindAnalysis(pybind11::module_& m);
+void bindSimulation(pybind11::module_& m);
+void bindScan(pybind11::module_& m);
+
+}  // namespace unpile::python

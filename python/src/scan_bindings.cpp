@@ -1,0 +1,160 @@
+// scan: a simulated range scan (unpile scan) as numpy arrays, in the scene file's frame.
+#include "py_scene.hpp"
+
+#include <unpile/scene/container.hpp>
+#include <unpile/sensing/scan.hpp>
+
+#include <pybind11/numpy.h>
+#include <pybind11/stl.h>
+
+#include <cmath>
+#include <map>
+
+namespace py = pybind11;
+
+namespace unpile::python {
+namespace {
+
+using namespace unpile::sensing;
+
+[[noreturn]] void badOption(const std::string& option, const std::string& problem) {
+  throw py::value_error("unpile.scan: " + option + ": " + problem);
+}
+
+struct ScanReport {
+  py::array_t<double> points;       // N x 3, m
+  py::array_t<std::int32_t> labels;  // N, index into label_ids
+  std::vector<std::string> label_ids;
+  int rays = 0, hits = 0, dropped = 0;
+  std::map<std::string, std::optional<double>> visible_fraction;  // None: not estimated
+  std::vector<std::string> seen, visible_layer;                   // movable objects
+  std::vector<double> sensor_position, sensor_orientation;
+};
+
+Vec3 toInternal(const SceneDocument& doc, const std::vector<double>& v, const char* option) {
+  if (v.size() != 3) badOption(option, "expected [x, y, z]");
+  return doc.q_IS * Vec3(v[0], v[1], v[2]);
+}
+
+// The station of the CLI's scan: at the container door unless a position is given.
+Isometry3 sensorPose(const SceneDocument& doc, double distance, double height,
+                     const std::optional<std::vector<double>>& position,
+                     const std::optional<std::vector<double>>& look_at) {
+  Vec3 container_origin = Vec3::Zero();
+  const auto container = doc.json.find("container");
+  if (container != doc.json.end() && container->contains("position")) {
+    const auto& p = (*container)["position"];
+    container_origin = doc.q_IS * Vec3(p[0].get<double>(), p[1].get<double>(), p[2].get<double>());
+  }
+  Isometry3 X_WS = doorSensorPose(container_origin, distance, height);
+  if (position) X_WS.translation() = toInternal(doc, *position, "position");
+  if (look_at) {
+    const Vec3 target = toInternal(doc, *look_at, "look_at");
+    if ((target - X_WS.translation()).norm() < 1e-9) badOption("look_at", "coincides with the sensor position");
+    X_WS = lookAtPose(X_WS.translation(), target);
+  }
+  return X_WS;
+}
+
+SensorModel sensorOf(const std::string& name, std::optional<double> resolution_scale) {
+  SensorModel s;
+  try {
+    s = sensorModel(name);
+  } catch (const std::invalid_argument&) {
+    std::string names;
+    for (const std::string& n : sensorNames()) names += (names.empty() ? "" : ", ") + n;
+    badOption("sensor", "unknown sensor '" + name + "' (" + names + ")");
+  }
+  if (resolution_scale) {
+    if (!(*resolution_scale > 0.0)) badOption("resolution_scale", "must be positive");
+    s.cols = std::max(1, static_cast<int>(std::lround(s.cols * *resolution_scale)));
+    s.rows = std::max(1, static_cast<int>(std::lround(s.rows * *resolution_scale)));
+  }
+  return s;
+}
+
+ScanReport report(const SceneDocument& doc, const ScanResult& result, const Isometry3& X_WS) {
+  ScanReport r;
+  const auto n = static_cast<py::ssize_t>(result.points.size());
+  r.points = py::array_t<double>({n, py::ssize_t{3}});
+  r.labels = py::array_t<std::int32_t>(n);
+  auto points = r.points.mutable_unchecked<2>();
+  auto labels = r.labels.mutable_unchecked<1>();
+  for (py::ssize_t k = 0; k < n; ++k) {
+    const Vec3 p = toFileFrame(doc, result.points[k].p_W);
+    for (int j = 0; j < 3; ++j) points(k, j) = p[j];
+    labels(k) = result.points[k].object;
+  }
+  for (std::size_t i = 0; i < doc.scene.objects.size(); ++i) {
+    const SceneObject& o = doc.scene.objects[i];
+    const ObjectView& v = result.objects[i];
+    r.label_ids.push_back(o.id);
+    r.visible_fraction[o.id] = v.visibility_computed ? std::optional<double>(v.visibleFraction()) : std::nullopt;
+    if (!o.is_static && v.points > 0) r.seen.push_back(o.id);
+    if (!o.is_static && v.visibility_computed && v.visible_area > 0.0) r.visible_layer.push_back(o.id);
+  }
+  r.rays = result.rays;
+  r.hits = result.hits;
+  r.dropped = result.dropped;
+  const Vec3 p = toFileFrame(doc, X_WS.translation());
+  const Quat q = (doc.q_IS.conjugate() * Quat(X_WS.linear())).normalized();
+  r.sensor_position = {p.x(), p.y(), p.z()};
+  r.sensor_orientation = {q.x(), q.y(), q.z(), q.w()};
+  return r;
+}
+
+}  // namespace
+
+void bindScan(py::module_& m) {
+  py::class_<ScanReport>(m, "Scan", "A simulated range scan: points with the object each one hit.")
+      .def_readonly("points", &ScanReport::points, "N x 3 float64, m, in the scene file's frame")
+      .def_readonly("labels", &ScanReport::labels, "N int32: label_ids[label] is the object a point lies on")
+      .def_readonly("label_ids", &ScanReport::label_ids, "object id of each label (scene order)")
+      .def_readonly("rays", &ScanReport::rays)
+      .def_readonly("hits", &ScanReport::hits, "rays that hit within the range window")
+      .def_readonly("dropped", &ScanReport::dropped, "hits lost to dropout")
+      .def_readonly("visible_fraction", &ScanReport::visible_fraction,
+                    "id -> fraction of its surface the sensor sees (None: not estimated)")
+      .def_readonly("seen", &ScanReport::seen, "movable objects with at least one point")
+      .def_readonly("visible_layer", &ScanReport::visible_layer, "movable objects with a visible fraction > 0")
+      .def_readonly("sensor_position", &ScanReport::sensor_position)
+      .def_readonly("sensor_orientation", &ScanReport::sensor_orientation, "[x, y, z, w]; sensor x looks ahead")
+      .def("__len__", [](const ScanReport& r) { return r.labels.size(); });
+
+  const ScanOptions d;
+  m.def("scan", [](const PyScene& scene, const std::string& sensor, std::uint64_t seed, bool noise, bool dropout,
+                   double distance, double height, std::optional<std::vector<double>> position,
+                   std::optional<std::vector<double>> look_at, std::optional<double> resolution_scale,
+                   bool visibility, bool static_visibility, double surface_spacing, int threads) {
+    const SceneDocument& doc = scene.doc();
+    ScanOptions options;
+    options.sensor = sensorOf(sensor, resolution_scale);
+    options.X_WS = sensorPose(doc, distance, height, position, look_at);
+    options.seed = seed;
+    options.noise = noise;
+    options.dropout = dropout;
+    options.visibility = visibility;
+    options.static_visibility = static_visibility;
+    if (!(surface_spacing > 0.0)) badOption("surface_spacing", "must be positive");
+    if (threads < 0) badOption("threads", "must not be negative");
+    options.surface_spacing = surface_spacing;
+    options.threads = threads;
+    ScanResult result;
+    try {
+      py::gil_scoped_release released;
+      result = scan(doc.scene, options);
+    } catch (const std::invalid_argument& e) {
+      badOption("sensor", e.what());
+    }
+    return report(doc, result, options.X_WS);
+  }, py::arg("scene"), py::arg("sensor") = "ideal", py::arg("seed") = d.seed, py::arg("noise") = d.noise,
+     py::arg("dropout") = d.dropout, py::arg("distance") = 0.5, py::arg("height") = Iso20::kHeight / 2.0,
+     py::arg("position") = py::none(), py::arg("look_at") = py::none(), py::arg("resolution_scale") = py::none(),
+     py::arg("visibility") = d.visibility, py::arg("static_visibility") = d.static_visibility,
+     py::arg("surface_spacing") = d.surface_spacing, py::arg("threads") = d.threads,
+     "A simulated range scan (unpile scan): sensor ideal, kinect, sr4000, fotonic-b70 or lms200-tilt, at "
+     "`distance` outside the container door and `height` above its floor looking in, or at `position` "
+     "looking at `look_at` (scene frame).");
+}
+
+}  // namespace unpile::python
