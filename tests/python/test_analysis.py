@@ -3,7 +3,7 @@ import numpy as np
 import pytest
 
 import unpile
-from conftest import DATA, EXAMPLES, cli_json, without
+from conftest import DATA, EXAMPLES, cli_json, run_cli, without
 
 ANALYSIS = DATA / "analysis"
 
@@ -38,7 +38,7 @@ def test_stack_of_three_by_id():
     with pytest.raises(KeyError):
         analysis.object("floor")  # static: never removed
     direct = {(s.supporter, s.supported) for s in analysis.support if s.direct}
-    assert direct == {("A", "B"), ("B", "C")}
+    assert direct == {("floor", "A"), ("A", "B"), ("B", "C")}
     assert ("B", "A") in analysis.act and ("C", "B") in analysis.act
     contact = next(c for c in analysis.contacts if {c.a, c.b} == {"A", "B"})
     assert contact.type == "face-face"
@@ -94,7 +94,7 @@ def test_refine_equals_the_cli(kwargs, flags):
 def test_refine_then_analyze_equals_the_cli_chain(tmp_path):
     path = EXAMPLES / "boxes20_detected.json"
     refined_file = tmp_path / "refined.json"
-    cli_json("refine", path, "--out", refined_file)
+    assert run_cli("refine", path, "--out", refined_file).returncode == 0
     refined = unpile.refine(unpile.load_scene(path)).scene
     assert "refinement" in refined.to_json()
     assert unpile.analyze(refined).to_json() == cli_json("analyze", refined_file)

@@ -116,14 +116,18 @@ def test_building_in_code_equals_loading_the_same_json(tmp_path):
 
 
 def test_built_scene_saves_a_file_the_cli_reads(tmp_path):
-    scene = build_shapes_in_code()
+    scene = unpile.Scene()
     scene.add_container("iso20", position=[-3, 0, -0.2])
+    scene.add_box("low", [0.5, 0.5, 0.4], position=[-2, 0, 0.0])
+    scene.add_box("high", [0.5, 0.5, 0.4], position=[-2, 0, 0.4], mass=[5, 30])
     path = tmp_path / "built.json"
     scene.save(path)
     assert read_json(path)["container"] == {"type": "iso20", "position": [-3, 0, -0.2]}
     done = run_cli("validate", path)
     assert done.returncode == 0, done.stderr
-    assert json.loads(done.stdout)["objects"] == len(scene) == len(SHAPES_JSON["objects"]) + 5
+    assert json.loads(done.stdout)["objects"] == len(scene) == 7
+    assert unpile.analyze(scene).to_json() == json.loads(run_cli("analyze", path).stdout)
+    assert unpile.analyze(scene).safest == ["high"]
 
 
 def test_scene_from_json_text_and_dict_agree():

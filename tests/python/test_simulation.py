@@ -10,7 +10,7 @@ def test_generate_is_deterministic_per_seed_and_equals_the_cli():
     assert first.to_json() == unpile.generate(kind="box", objects=4, seed=3).to_json()
     assert first.to_json() == cli_json("generate", "--kind", "box", "--objects", 4, "--seed", 3)
     assert first.to_json() != unpile.generate(kind="box", objects=4, seed=4).to_json()
-    assert len(first.movable_ids) + len(first.to_json()["generation"]["lost"]) == 4
+    assert len(first.movable_ids) + len(first.to_json()["generation"]["settling"]["lost"]) == 4
 
 
 def test_generate_options_reach_the_pile():
