@@ -21,7 +21,9 @@ set(UNPILE_PYTHON_INSTALL_DIR "${unpile_default_python_dir}" CACHE STRING
 
 set(package_dir ${CMAKE_BINARY_DIR}/python/unpile)
 
-pybind11_add_module(_unpile
+# NO_EXTRAS: no link-time optimisation (a slow serial link, and GCC 12's false
+# -Wstringop-overflow alarms in it) and no stripping.
+pybind11_add_module(_unpile NO_EXTRAS
   src/module.cpp src/json_convert.cpp src/scene_bindings.cpp src/analysis_bindings.cpp
   src/simulation_bindings.cpp src/scan_bindings.cpp)
 target_link_libraries(_unpile PRIVATE unpile)
@@ -34,8 +36,8 @@ foreach(source ${package_sources})
   configure_file(${source} ${package_dir}/${name} COPYONLY)
 endforeach()
 
-install(TARGETS _unpile LIBRARY DESTINATION ${UNPILE_PYTHON_INSTALL_DIR}/unpile)
-install(FILES ${package_sources} DESTINATION ${UNPILE_PYTHON_INSTALL_DIR}/unpile)
+install(TARGETS _unpile LIBRARY DESTINATION ${UNPILE_PYTHON_INSTALL_DIR}/unpile COMPONENT python)
+install(FILES ${package_sources} DESTINATION ${UNPILE_PYTHON_INSTALL_DIR}/unpile COMPONENT python)
 
 if(UNPILE_BUILD_TESTS)
   set(test_environment "PYTHONPATH=${CMAKE_BINARY_DIR}/python" "UNPILE_BINARY=$<TARGET_FILE:unpile_cli>")
@@ -45,4 +47,19 @@ if(UNPILE_BUILD_TESTS)
            COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/python/plan_pile.py
                    ${PROJECT_SOURCE_DIR}/examples/boxes20_detected.json)
   set_tests_properties(python_tests python_example_plan_pile PROPERTIES ENVIRONMENT "${test_environment}")
+
+  # The installed package works on its own: install into a scratch prefix, run the example from there.
+  set(scratch_prefix ${CMAKE_BINARY_DIR}/python-install-test)
+  add_test(NAME python_install
+           COMMAND ${CMAKE_COMMAND} --install ${CMAKE_BINARY_DIR} --component python --prefix ${scratch_prefix})
+  add_test(NAME python_installed_example
+           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/python/plan_pile.py
+                   ${PROJECT_SOURCE_DIR}/examples/boxes20_detected.json)
+  add_test(NAME python_installed_location
+           COMMAND ${Python3_EXECUTABLE} -c
+                   "import unpile, sys; sys.exit(not unpile.__file__.startswith('${scratch_prefix}/'))")
+  set_tests_properties(python_install PROPERTIES FIXTURES_SETUP python_installed)
+  set_tests_properties(python_installed_example python_installed_location PROPERTIES
+                       FIXTURES_REQUIRED python_installed WORKING_DIRECTORY ${scratch_prefix}
+                       ENVIRONMENT "PYTHONPATH=${scratch_prefix}/${UNPILE_PYTHON_INSTALL_DIR}")
 endif()

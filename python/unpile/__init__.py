@@ -39,6 +39,12 @@ from ._unpile import (
     scene_from_json,
 )
 
+# Shown as unpile.Scene etc. in help() and reprs, not as the private extension's.
+for _cls in (Analysis, Contact, ObjectResult, Oracle, Plan, PlanStep, Refinement, Removal, Scan, Scene, SceneObject,
+             Support):
+    _cls.__module__ = __name__
+del _cls
+
 __all__ = [
     "Analysis", "Contact", "ObjectResult", "Oracle", "Plan", "PlanStep", "Refinement", "Removal", "Scan",
     "Scene", "SceneObject", "Support", "__version__", "analyze", "generate", "load_scene", "oracle", "plan",
