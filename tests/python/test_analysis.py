@@ -1,4 +1,7 @@
 """refine, analyze and plan: the same reports as the CLI, with ids."""
+import threading
+import time
+
 import numpy as np
 import pytest
 
@@ -119,3 +122,24 @@ def test_refine_resolves_an_overlap():
 def test_bad_options_raise_value_error_naming_the_option(call, message):
     with pytest.raises(ValueError, match=message):
         call(unpile.load_scene(ANALYSIS / "stack3.json"))
+
+
+def test_long_calls_release_the_gil():
+    scene = unpile.load_scene(EXAMPLES / "boxes20_truth.json")
+    span = []
+
+    def work():
+        start = time.monotonic()
+        unpile.plan(scene, threads=1)
+        span.extend([start, time.monotonic()])
+
+    worker = threading.Thread(target=work)
+    ticks = []
+    worker.start()
+    while worker.is_alive():
+        ticks.append(time.monotonic())
+    worker.join()
+    start, end = span
+    # With the GIL held for the whole plan, this thread could not have run in its middle.
+    middle = [t for t in ticks if start + 0.2 * (end - start) < t < end - 0.2 * (end - start)]
+    assert end - start > 0.05 and len(middle) > 100
