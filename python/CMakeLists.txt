@@ -25,7 +25,7 @@ set(package_dir ${CMAKE_BINARY_DIR}/python/unpile)
 # -Wstringop-overflow alarms in it) and no stripping.
 pybind11_add_module(_unpile NO_EXTRAS
   src/module.cpp src/json_convert.cpp src/scene_bindings.cpp src/analysis_bindings.cpp
-  src/simulation_bindings.cpp src/scan_bindings.cpp)
+  src/refine_bindings.cpp src/simulation_bindings.cpp src/scan_bindings.cpp)
 target_link_libraries(_unpile PRIVATE unpile)
 set_target_properties(_unpile PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${package_dir})
 target_compile_definitions(_unpile PRIVATE UNPILE_VERSION="${PROJECT_VERSION}")

@@ -1,17 +1,14 @@
-// refine, analyze and plan: the CLI commands of the same names, with their
-// options as keyword arguments and their JSON reports (unpile::report).
+// analyze and plan: the CLI commands of the same names, with their options as
+// keyword arguments and their JSON reports (unpile::report).
 #include "json_convert.hpp"
-#include "py_scene.hpp"
+#include "bindings.hpp"
 
 #include <unpile/decision/decision.hpp>
-#include <unpile/refine/refine.hpp>
 #include <unpile/report/reports.hpp>
 #include <unpile/simulation/verify.hpp>
 
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
-
-#include <map>
 
 namespace py = pybind11;
 
@@ -19,20 +16,6 @@ namespace unpile::python {
 namespace {
 
 using DocPtr = std::shared_ptr<const SceneDocument>;
-
-[[noreturn]] void badOption(const std::string& command, const std::string& option, const std::string& problem) {
-  throw py::value_error("unpile." + command + ": " + option + ": " + problem);
-}
-
-void requireOneOf(const std::string& command, const std::string& option, const std::string& value,
-                  std::initializer_list<const char*> allowed) {
-  std::string names;
-  for (const char* a : allowed) {
-    if (value == a) return;
-    names += (names.empty() ? "" : ", ") + std::string(a);
-  }
-  badOption(command, option, "unknown value '" + value + "' (" + names + ")");
-}
 
 // The options of the CLI's addAnalysisOptions, checked the same way.
 struct AnalysisArgs {
@@ -105,11 +88,6 @@ struct AnalysisResult {
   }
 };
 
-std::vector<double> fileVec(const SceneDocument& doc, const Vec3& v) {
-  const Vec3 f = toFileFrame(doc, v);
-  return {f.x(), f.y(), f.z()};
-}
-
 ContactResult contactResult(const SceneDocument& doc, const Contact& c) {
   py::array_t<double> points({static_cast<py::ssize_t>(c.points.size()), py::ssize_t{3}});
   auto p = points.mutable_unchecked<2>();
@@ -117,7 +95,7 @@ ContactResult contactResult(const SceneDocument& doc, const Contact& c) {
     const Vec3 f = toFileFrame(doc, c.points[k]);
     for (int j = 0; j < 3; ++j) p(k, j) = f[j];
   }
-  return {doc.scene.objects[c.a].id, doc.scene.objects[c.b].id, toString(c.type), points, fileVec(doc, c.normal),
+  return {doc.scene.objects[c.a].id, doc.scene.objects[c.b].id, toString(c.type), points, fileFrameList(doc, c.normal),
           c.gap};
 }
 
@@ -131,12 +109,6 @@ struct PlanStepResult {
 struct PlanResult {
   DocPtr doc;
   Plan plan;
-};
-
-struct RefinementResult {
-  DocPtr doc;  // the scene it started from
-  RefineResult result;
-  nlohmann::json refined;  // the CLI's output: the refined scene with "refinement"
 };
 
 void bindAnalysisResult(py::module_& m) {
@@ -243,36 +215,11 @@ void bindPlanResult(py::module_& m) {
            "The report `unpile plan` writes, as a dict.");
 }
 
-void bindRefineResult(py::module_& m) {
-  py::class_<RefinementResult>(m, "Refinement", "Inter-penetrations resolved by translations (unpile refine).")
-      .def_property_readonly("scene", [](const RefinementResult& r) {
-        return PyScene(parseScene(r.refined, r.doc->name));
-      }, "the refined scene, with its \"refinement\" record")
-      .def_property_readonly("success", [](const RefinementResult& r) { return r.result.success; })
-      .def_property_readonly("method", [](const RefinementResult& r) { return toString(r.result.method); },
-                             "the search that answered")
-      .def_property_readonly("nodes", [](const RefinementResult& r) { return r.result.nodes; })
-      .def_property_readonly("seconds", [](const RefinementResult& r) { return r.result.seconds; })
-      .def_property_readonly("total_translation", [](const RefinementResult& r) { return r.result.total_translation; })
-      .def_property_readonly("initial_overlaps", [](const RefinementResult& r) { return r.result.initial_overlaps; })
-      .def_property_readonly("remaining_overlaps",
-                             [](const RefinementResult& r) { return r.result.remaining_overlaps; })
-      .def_property_readonly("translations", [](const RefinementResult& r) {
-        std::map<std::string, std::vector<double>> moved;
-        for (int i : r.doc->scene.movableObjects()) moved[r.doc->scene.objects[i].id] = fileVec(*r.doc, r.result.translations[i]);
-        return moved;
-      }, "id -> translation [x, y, z] (m) of every movable object")
-      .def("to_json", [](const RefinementResult& r) { return toPython(r.refined); },
-           "What `unpile refine` writes: the refined scene with a \"refinement\" record.")
-      .def("summary", [](const RefinementResult& r) { return refineSummary(*r.doc, r.result); });
-}
-
 }  // namespace
 
 void bindAnalysis(py::module_& m) {
   bindAnalysisResult(m);
   bindPlanResult(m);
-  bindRefineResult(m);
 
   std::apply([&](const auto&... options) {
     m.def("analyze", [](const PyScene& scene, const std::string& analysis, const std::string& friction_model,
@@ -309,33 +256,6 @@ void bindAnalysis(py::module_& m) {
     }, py::arg("scene"), options...,
        "A whole unloading sequence: remove the safest object, analyse again, repeat (unpile plan).");
   }, analysisArgs());
-
-  const RefineOptions d;
-  m.def("refine", [](const PyScene& scene, const std::string& method, bool settle, int max_nodes, int max_depth,
-                     int max_iterations) {
-    RefineOptions options;
-    try {
-      options.method = refineMethodFromString(method);
-    } catch (const std::invalid_argument&) {
-      requireOneOf("refine", "method", method, {"auto", "slp", "astar", "dls"});
-    }
-    if (max_nodes <= 0) badOption("refine", "max_nodes", "must be positive");
-    if (max_depth <= 0) badOption("refine", "max_depth", "must be positive");
-    if (max_iterations <= 0) badOption("refine", "max_iterations", "must be positive");
-    options.settle = settle;
-    options.max_nodes = max_nodes;
-    options.max_depth = max_depth;
-    options.max_iterations = max_iterations;
-    RefinementResult r{scene.shared(), {}, {}};
-    py::gil_scoped_release released;
-    r.result = refine(r.doc->scene, options);
-    r.refined = sceneJson(*r.doc, applyTranslations(r.doc->scene, r.result.translations));
-    r.refined["refinement"] = refinementJson(r.result);
-    return r;
-  }, py::arg("scene"), py::arg("method") = "auto", py::arg("settle") = true, py::arg("max_nodes") = d.max_nodes,
-     py::arg("max_depth") = d.max_depth, py::arg("max_iterations") = d.max_iterations,
-     "Resolve inter-penetrations by the smallest translations, then (settle) lower floating objects onto their "
-     "supports (unpile refine).");
 }
 
 }  // namespace unpile::python

@@ -21,7 +21,8 @@ nlohmann::json toJson(py::handle object) {
   if (py::isinstance<py::dict>(object)) {
     nlohmann::json out = nlohmann::json::object();
     for (const auto& [key, value] : object.cast<py::dict>()) {
-      if (!py::isinstance<py::str>(key)) throw py::type_error("JSON object keys must be strings, got " + py::repr(key).cast<std::string>());
+      if (!py::isinstance<py::str>(key))
+        throw py::type_error("JSON object keys must be strings, got " + py::repr(key).cast<std::string>());
       out[key.cast<std::string>()] = toJson(value);
     }
     return out;

@@ -1,5 +1,5 @@
 // The extension module unpile._unpile; the package unpile re-exports it.
-#include "py_scene.hpp"
+#include "bindings.hpp"
 
 #include <unpile/core/error.hpp>
 #include <unpile/statics/equilibrium.hpp>
@@ -21,6 +21,7 @@ PYBIND11_MODULE(_unpile, m) {
   });
   unpile::python::bindScene(m);
   unpile::python::bindAnalysis(m);
+  unpile::python::bindRefine(m);
   unpile::python::bindSimulation(m);
   unpile::python::bindScan(m);
 }

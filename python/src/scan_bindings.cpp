@@ -1,5 +1,5 @@
 // scan: a simulated range scan (unpile scan) as numpy arrays, in the scene file's frame.
-#include "py_scene.hpp"
+#include "bindings.hpp"
 
 #include <unpile/scene/container.hpp>
 #include <unpile/sensing/scan.hpp>
@@ -17,10 +17,6 @@ namespace {
 
 using namespace unpile::sensing;
 
-[[noreturn]] void badOption(const std::string& option, const std::string& problem) {
-  throw py::value_error("unpile.scan: " + option + ": " + problem);
-}
-
 struct ScanReport {
   py::array_t<double> points;       // N x 3, m
   py::array_t<std::int32_t> labels;  // N, index into label_ids
@@ -32,7 +28,7 @@ struct ScanReport {
 };
 
 Vec3 toInternal(const SceneDocument& doc, const std::vector<double>& v, const char* option) {
-  if (v.size() != 3) badOption(option, "expected [x, y, z]");
+  if (v.size() != 3) badOption("scan", option, "expected [x, y, z]");
   return doc.q_IS * Vec3(v[0], v[1], v[2]);
 }
 
@@ -50,7 +46,8 @@ Isometry3 sensorPose(const SceneDocument& doc, double distance, double height,
   if (position) X_WS.translation() = toInternal(doc, *position, "position");
   if (look_at) {
     const Vec3 target = toInternal(doc, *look_at, "look_at");
-    if ((target - X_WS.translation()).norm() < 1e-9) badOption("look_at", "coincides with the sensor position");
+    if ((target - X_WS.translation()).norm() < 1e-9)
+      badOption("scan", "look_at", "coincides with the sensor position");
     X_WS = lookAtPose(X_WS.translation(), target);
   }
   return X_WS;
@@ -63,10 +60,10 @@ SensorModel sensorOf(const std::string& name, std::optional<double> resolution_s
   } catch (const std::invalid_argument&) {
     std::string names;
     for (const std::string& n : sensorNames()) names += (names.empty() ? "" : ", ") + n;
-    badOption("sensor", "unknown sensor '" + name + "' (" + names + ")");
+    badOption("scan", "sensor", "unknown sensor '" + name + "' (" + names + ")");
   }
   if (resolution_scale) {
-    if (!(*resolution_scale > 0.0)) badOption("resolution_scale", "must be positive");
+    if (!(*resolution_scale > 0.0)) badOption("scan", "resolution_scale", "must be positive");
     s.cols = std::max(1, static_cast<int>(std::lround(s.cols * *resolution_scale)));
     s.rows = std::max(1, static_cast<int>(std::lround(s.rows * *resolution_scale)));
   }
@@ -96,9 +93,8 @@ ScanReport report(const SceneDocument& doc, const ScanResult& result, const Isom
   r.rays = result.rays;
   r.hits = result.hits;
   r.dropped = result.dropped;
-  const Vec3 p = toFileFrame(doc, X_WS.translation());
   const Quat q = (doc.q_IS.conjugate() * Quat(X_WS.linear())).normalized();
-  r.sensor_position = {p.x(), p.y(), p.z()};
+  r.sensor_position = fileFrameList(doc, X_WS.translation());
   r.sensor_orientation = {q.x(), q.y(), q.z(), q.w()};
   return r;
 }
@@ -135,8 +131,8 @@ void bindScan(py::module_& m) {
     options.dropout = dropout;
     options.visibility = visibility;
     options.static_visibility = static_visibility;
-    if (!(surface_spacing > 0.0)) badOption("surface_spacing", "must be positive");
-    if (threads < 0) badOption("threads", "must not be negative");
+    if (!(surface_spacing > 0.0)) badOption("scan", "surface_spacing", "must be positive");
+    if (threads < 0) badOption("scan", "threads", "must not be negative");
     options.surface_spacing = surface_spacing;
     options.threads = threads;
     ScanResult result;
@@ -144,7 +140,7 @@ void bindScan(py::module_& m) {
       py::gil_scoped_release released;
       result = scan(doc.scene, options);
     } catch (const std::invalid_argument& e) {
-      badOption("sensor", e.what());
+      badOption("scan", "sensor", e.what());
     }
     return report(doc, result, options.X_WS);
   }, py::arg("scene"), py::arg("sensor") = "ideal", py::arg("seed") = d.seed, py::arg("noise") = d.noise,

@@ -1,6 +1,6 @@
 // Scenes: loading, saving, JSON, and building one in code through the scene reader.
 #include "json_convert.hpp"
-#include "py_scene.hpp"
+#include "bindings.hpp"
 
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
@@ -26,8 +26,6 @@ struct ObjectInfo {
   std::vector<double> centre_of_mass;
 };
 
-std::vector<double> list(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
-
 // Shapes of container walls are boxes; everything else is as the file says.
 json shapeJson(const SceneDocument& doc, int index) {
   for (size_t k = 0; k < doc.object_of_entry.size(); ++k)
@@ -44,12 +42,12 @@ ObjectInfo objectInfo(const SceneDocument& doc, const std::string& id) {
           o.is_static,
           o.from_container,
           toPython(shapeJson(doc, i)),
-          list(toFileFrame(doc, o.X_WO.translation())),
+          fileFrameList(doc, o.X_WO.translation()),
           {q.x(), q.y(), q.z(), q.w()},
           {o.mass_min, o.mass_max},
           o.friction,
           o.shape.volume(),
-          list(toFileFrame(doc, o.centreOfMass()))};
+          fileFrameList(doc, o.centreOfMass())};
 }
 
 PyScene emptyScene() { return PyScene(parseScene({{"up", {0, 0, 1}}, {"objects", json::array()}}, "<scene>")); }

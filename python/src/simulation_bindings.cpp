@@ -1,7 +1,7 @@
 // generate and oracle: physics-settled piles and removal ground truth (Bullet),
 // as the CLI commands of the same names.
 #include "json_convert.hpp"
-#include "py_scene.hpp"
+#include "bindings.hpp"
 
 #include <unpile/simulation/generate.hpp>
 #include <unpile/simulation/oracle.hpp>
@@ -12,10 +12,6 @@ namespace py = pybind11;
 
 namespace unpile::python {
 namespace {
-
-[[noreturn]] void badOption(const std::string& command, const std::string& option, const std::string& problem) {
-  throw py::value_error("unpile." + command + ": " + option + ": " + problem);
-}
 
 // None: keep the default; a number: exactly that; (min, max): drawn uniformly.
 void setInterval(Interval& target, py::handle value, const char* option) {

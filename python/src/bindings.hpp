@@ -1,9 +1,10 @@
 #pragma once
-// The scene as Python holds it, and what the binding files share.
+// What the binding files share: the scene as Python holds it, ids, option errors.
 #include <unpile/io/scene_io.hpp>
 
 #include <pybind11/pybind11.h>
 
+#include <initializer_list>
 #include <memory>
 #include <string>
 #include <vector>
@@ -20,7 +21,9 @@ class PyScene {
 
   const SceneDocument& doc() const { return *doc_; }
   std::shared_ptr<const SceneDocument> shared() const { return doc_; }
-  void reread(const nlohmann::json& json) { doc_ = std::make_shared<const SceneDocument>(parseScene(json, doc_->name)); }
+  void reread(const nlohmann::json& json) {
+    doc_ = std::make_shared<const SceneDocument>(parseScene(json, doc_->name));
+  }
 
  private:
   std::shared_ptr<const SceneDocument> doc_;
@@ -39,8 +42,30 @@ inline int indexOf(const Scene& scene, const std::string& id) {
   return *i;
 }
 
+// ValueError "unpile.COMMAND: OPTION: PROBLEM" for a keyword argument out of range.
+[[noreturn]] inline void badOption(const std::string& command, const std::string& option, const std::string& problem) {
+  throw pybind11::value_error("unpile." + command + ": " + option + ": " + problem);
+}
+
+inline void requireOneOf(const std::string& command, const std::string& option, const std::string& value,
+                         std::initializer_list<const char*> allowed) {
+  std::string names;
+  for (const char* a : allowed) {
+    if (value == a) return;
+    names += (names.empty() ? "" : ", ") + std::string(a);
+  }
+  badOption(command, option, "unknown value '" + value + "' (" + names + ")");
+}
+
+// A vector of the internal frame as [x, y, z] in the scene file's frame.
+inline std::vector<double> fileFrameList(const SceneDocument& doc, const Vec3& v_I) {
+  const Vec3 v = toFileFrame(doc, v_I);
+  return {v.x(), v.y(), v.z()};
+}
+
 void bindScene(pybind11::module_& m);
 void bindAnalysis(pybind11::module_& m);
+void bindRefine(pybind11::module_& m);
 void bindSimulation(pybind11::module_& m);
 void bindScan(pybind11::module_& m);
 
