@@ -16,6 +16,7 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 
 option(UNPILE_BUILD_TESTS "Build the GoogleTest suite" ${PROJECT_IS_TOP_LEVEL})
 option(UNPILE_BUILD_BENCHMARKS "Build the Google Benchmark programs" ${PROJECT_IS_TOP_LEVEL})
+option(UNPILE_BUILD_PYTHON "Build the Python module (pybind11, numpy)" ${PROJECT_IS_TOP_LEVEL})
 option(BUILD_SHARED_LIBS "Build the unpile libraries as shared libraries" OFF)
 include(GNUInstallDirs)
 
@@ -130,4 +131,9 @@ if(PROJECT_IS_TOP_LEVEL)
   add_executable(make_stacked_pile tools/make_stacked_pile.cpp)
   target_link_libraries(make_stacked_pile PRIVATE unpile CLI11::CLI11)
   add_subdirectory(examples)
+endif()
+
+# After enable_testing(): python/ registers its pytest suite with ctest.
+if(UNPILE_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()
