@@ -6,7 +6,6 @@
 
 #include "cli_fixture.hpp"
 
-#include <fstream>
 #include <string>
 
 namespace {
@@ -32,13 +31,11 @@ json named(json scene) {
   return scene;
 }
 
-void write(const std::string& path, const json& j) { std::ofstream(path) << j.dump(2); }
-
 TEST_F(Cli, NamedPoseFormGivesByteIdenticalAnalysis) {
   const json arrays = json::parse(slurp(example("boxes20_detected.json")));
   ASSERT_TRUE(arrays["objects"][0]["pose"]["orientation"].is_array());
-  write(path("arrays.json"), arrays);
-  write(path("named.json"), named(arrays));
+  write("arrays.json", arrays.dump(2));
+  write("named.json", named(arrays).dump(2));
   for (const std::string command : {"analyze", "plan"}) {
     const auto from_arrays = run(command + " arrays.json");
     const auto from_named = run(command + " named.json");
@@ -49,7 +46,7 @@ TEST_F(Cli, NamedPoseFormGivesByteIdenticalAnalysis) {
 }
 
 TEST_F(Cli, RefineKeepsTheNamedFormOfMovedPoses) {
-  write(path("named.json"), named(json::parse(slurp(example("boxes20_detected.json")))));
+  write("named.json", named(json::parse(slurp(example("boxes20_detected.json")))).dump(2));
   const auto r = run("refine named.json");
   ASSERT_EQ(r.status, 0) << r.err;
   const json refined = r.outJson();
@@ -67,7 +64,7 @@ TEST_F(Cli, RefineKeepsTheNamedFormOfMovedPoses) {
 TEST_F(Cli, NamedFieldsAreCheckedByName) {
   json scene = named(json::parse(slurp(example("boxes20_detected.json"))));
   scene["objects"][0]["pose"]["orientation"].erase("w");
-  write(path("bad.json"), scene);
+  write("bad.json", scene.dump(2));
   const auto r = run("analyze bad.json");
   EXPECT_EQ(r.status, 2);
   const std::string id = scene["objects"][0]["id"];
@@ -82,7 +79,7 @@ TEST_F(Cli, FieldOneEditFromAKnownOneIsWarnedAboutAndKept) {
   first["pose"]["rpy "] = 1;      // an insertion: unknown fields of the pose are checked too
   first["comment"] = "fragile";  // unknown and unlike any known field: no warning
   scene["contianer"] = {{"type", "iso20"}};  // a swap of neighbours
-  write(path("typos.json"), scene);
+  write("typos.json", scene.dump(2));
   const auto r = run("validate typos.json --out checked.json");
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.err.find("warning: typos.json: object '" + id + "': field 'frction': unknown, kept as is; did you mean "

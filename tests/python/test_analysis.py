@@ -125,7 +125,9 @@ def test_bad_options_raise_value_error_naming_the_option(call, message):
 
 
 def test_long_calls_release_the_gil():
-    scene = unpile.load_scene(EXAMPLES / "boxes20_truth.json")
+    # A plan of a settled 50-object pile takes about half a second: long enough to
+    # see the other thread run in its middle, whatever the machine's load.
+    scene = unpile.load_scene(DATA / "settled" / "mix50.json")
     span = []
 
     def work():
