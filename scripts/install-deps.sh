@@ -8,6 +8,7 @@ packages=(
   libeigen3-dev nlohmann-json3-dev libcli11-dev libqhull-dev
   coinor-libclp-dev libbullet-dev libtbb-dev libembree-dev
   libgtest-dev libbenchmark-dev
+  python3-pytest python3-jsonschema
 )
 
 missing=()

@@ -50,3 +50,8 @@ add_test(NAME package.installed_consumer
                  $<TARGET_FILE:safest_object>)
 add_test(NAME package.subproject COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package/subproject_test.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(package.installed_consumer package.subproject PROPERTIES TIMEOUT 600)
+
+# docs/schema against every bundled scene and every report the CLI writes, judged
+# by Debian's python3-jsonschema (scripts/install-deps.sh).
+add_test(NAME schema.pytest COMMAND /usr/bin/python3 -m pytest -q ${CMAKE_CURRENT_SOURCE_DIR}/schema)
+set_tests_properties(schema.pytest PROPERTIES ENVIRONMENT UNPILE_BINARY=$<TARGET_FILE:unpile_cli> TIMEOUT 300)

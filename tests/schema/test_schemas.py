@@ -1,0 +1,329 @@
+"""docs/schema against what unpile really reads and writes (docs/format.md).
+
+Every bundled scene is validated against scene.schema.json, and every report the
+CLI writes, on the bundled examples, against its schema, with python3-jsonschema
+as the independent judge. Deliberately wrong documents must be rejected, so that
+the schemas are not vacuous.
+"""
+import copy
+import json
+import os
+import subprocess
+from pathlib import Path
+
+import jsonschema
+import pytest
+
+from schemas import REPO, SCHEMAS, errors
+
+BINARY = os.environ.get("UNPILE_BINARY", str(REPO / "build" / "bin" / "unpile"))
+EXAMPLES = REPO / "examples"
+DATA = REPO / "tests" / "data"
+
+
+def unpile(*args, cwd=None):
+    """Runs the CLI; returns stdout. Any exit status but 0 fails the test."""
+    r = subprocess.run([BINARY, *map(str, args)], cwd=cwd, capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0, f"unpile {' '.join(map(str, args))}: exit {r.returncode}: {r.stderr}"
+    return r.stdout
+
+
+def assert_valid(schema, document):
+    problems = errors(schema, document)
+    assert not problems, f"{schema}:\n" + "\n".join(problems[:10])
+
+
+def assert_invalid(schema, document):
+    assert errors(schema, document), f"{schema} accepts a document it must reject"
+
+
+# --- the schemas themselves ---------------------------------------------------
+
+@pytest.mark.parametrize("name", sorted(SCHEMAS))
+def test_schema_is_valid_draft_2020_12(name):
+    jsonschema.Draft202012Validator.check_schema(SCHEMAS[name])
+    assert SCHEMAS[name]["$schema"] == "https://json-schema.org/draft/2020-12/schema"
+
+
+# --- bundled scenes -----------------------------------------------------------
+
+# Files under tests/data that unpile must reject, and whether the fault is one a
+# schema can express (a structural one) or one only unpile checks.
+REJECTED = {
+    "bad_json.json": None,  # not JSON: nothing to validate
+    "bad_size.json": "structural",  # a negative box extent
+    "bad_infinite.json": "semantic",  # 1e999: Python reads it as infinity, a number to a schema
+    "bad_duplicate.json": "semantic",  # ids unique within a scene
+    "bad_coplanar.json": "semantic",  # 4 coplanar vertices span no volume
+    "bad_quaternion.json": "semantic",  # a zero quaternion
+}
+
+
+def bundled_json():
+    return sorted(EXAMPLES.glob("*.json")) + sorted(DATA.rglob("*.json"))
+
+
+def load_scene(path):
+    """The document, when the file is a scene (a JSON object with an objects array); else None."""
+    try:
+        document = json.loads(path.read_text())
+    except json.JSONDecodeError:
+        return None
+    return document if isinstance(document, dict) and isinstance(document.get("objects"), list) else None
+
+
+@pytest.mark.parametrize("path", bundled_json(), ids=lambda p: str(p.relative_to(REPO)))
+def test_bundled_scene_matches_scene_schema(path):
+    scene = load_scene(path)
+    fault = REJECTED.get(path.name, "none")
+    if scene is None:
+        assert fault is None, f"{path}: not a scene, yet not listed as one to skip"
+        pytest.skip("not a scene: unreadable JSON")
+    if fault == "structural":
+        assert_invalid("scene.schema.json", scene)
+    else:
+        assert_valid("scene.schema.json", scene)
+    if "generation" in scene:  # a pile made by unpile generate
+        assert_valid("generate.schema.json", scene)
+
+
+@pytest.mark.parametrize("name", sorted(REJECTED))
+def test_deliberately_bad_scene_is_rejected_by_unpile(name):
+    r = subprocess.run([BINARY, "validate", DATA / "cli" / name], capture_output=True, text=True, timeout=60)
+    assert r.returncode == 2, r.stderr
+    assert r.stdout == ""
+    assert len(r.stderr.strip().splitlines()) == 1
+
+
+# --- every report the CLI writes ----------------------------------------------
+
+class Outputs:
+    """The CLI's outputs on the bundled examples, each made once (some feed others)."""
+
+    def __init__(self, folder):
+        self.dir = folder
+        self.made = {}
+
+    def once(self, key, make):
+        if key not in self.made:
+            self.made[key] = make()
+        return self.made[key]
+
+    def report(self, what):
+        """The output REPORTS names `what` (shared by the tests; copy before changing it)."""
+        return self.once(("report", what), lambda: MAKERS[what](self))
+
+    def stdout(self, *args):
+        return json.loads(unpile(*args, cwd=self.dir))
+
+    def file(self, name, *args):
+        """Runs the command with --out NAME; the file it wrote."""
+        unpile(*args, "--out", name, cwd=self.dir)
+        return json.loads((self.dir / name).read_text())
+
+    def refined(self):
+        return self.once("refined", lambda: self.file("refined.json", "refine", EXAMPLES / "boxes20_detected.json"))
+
+    def named_detected(self):
+        """boxes20_detected.json with every pose in the geometry_msgs/Pose named form."""
+        def make():
+            scene = json.loads(DETECTED.read_text())
+            for entry in scene["objects"]:
+                pose = entry["pose"]
+                pose["position"] = dict(zip("xyz", pose["position"]))
+                if "orientation" in pose:
+                    pose["orientation"] = dict(zip("xyzw", pose["orientation"]))
+            path = self.dir / "named.json"
+            path.write_text(json.dumps(scene))
+            return path
+        return self.once("named", make)
+
+    def pile(self):
+        return self.once("pile", lambda: self.file("pile.json", "generate", "--objects", 6, "--seed", 3))
+
+    def index(self):
+        def make():
+            unpile("generate", "--count", 2, "--objects", 6, "--out-dir", "dataset", cwd=self.dir)
+            return json.loads((self.dir / "dataset" / "index.json").read_text())
+        return self.once("index", make)
+
+    def scan(self):
+        def make():
+            unpile("scan", EXAMPLES / "boxes20_truth.json", "--sensor", "kinect", "--resolution-scale", 0.1,
+                   "--out", "cloud.pcd", "--report", "scan.json", "--scene-out", "scanned.json", cwd=self.dir)
+            return json.loads((self.dir / "scan.json").read_text())
+        return self.once("scan", make)
+
+
+TRUTH, DETECTED, NOISY = (EXAMPLES / f"boxes20_{k}.json" for k in ("truth", "detected", "noisy"))
+SHORT = ("--duration", 0.5)  # oracle runs: enough for 6 boxes to fall, short for the suite
+
+# (what, schema, how to get it from Outputs)
+REPORTS = [
+    ("analyze truth", "analyze.schema.json", lambda o: o.stdout("analyze", TRUTH)),
+    ("analyze noisy: cannot stand", "analyze.schema.json", lambda o: o.stdout("analyze", NOISY)),
+    ("analyze --verify 1", "analyze.schema.json", lambda o: o.stdout("analyze", TRUTH, "--verify", 1)),
+    ("analyze --analysis local", "analyze.schema.json", lambda o: o.stdout("analyze", TRUTH, "--analysis", "local")),
+    ("analyze tent: edge contacts", "analyze.schema.json", lambda o: o.stdout("analyze", DATA / "analysis/tent.json")),
+    ("analyze y up", "analyze.schema.json", lambda o: o.stdout("analyze", DATA / "io/yup_scene.json")),
+    ("analyze mixed shapes", "analyze.schema.json", lambda o: o.stdout("analyze", DATA / "io/all_shapes.json")),
+    ("plan truth", "plan.schema.json", lambda o: o.stdout("plan", TRUTH)),
+    ("plan noisy: stops", "plan.schema.json", lambda o: o.stdout("plan", NOISY)),
+    ("plan lever: held", "plan.schema.json", lambda o: o.stdout("plan", DATA / "analysis/lever.json")),
+    ("refine detected", "refine.schema.json", lambda o: o.refined()),
+    ("refine --method astar", "refine.schema.json", lambda o: o.stdout("refine", DETECTED, "--method", "astar")),
+    ("refine --method dls", "refine.schema.json", lambda o: o.stdout("refine", DETECTED, "--method", "dls")),
+    ("refine --method slp --no-settle", "refine.schema.json",
+     lambda o: o.stdout("refine", NOISY, "--method", "slp", "--no-settle")),
+    ("refine named poses", "refine.schema.json", lambda o: o.stdout("refine", o.named_detected())),
+    ("run --out", "run.schema.json", lambda o: o.file("run.json", "run", DETECTED)),
+    ("validate overlapping", "validate.schema.json", lambda o: o.stdout("validate", DATA / "cli/overlap.json")),
+    ("validate container", "validate.schema.json", lambda o: o.stdout("validate", TRUTH)),
+    ("compare", "compare.schema.json",
+     lambda o: (o.refined(), o.stdout("compare", "refined.json", TRUTH, "--initial", DETECTED))[1]),
+    ("perturb", "scene.schema.json", lambda o: o.stdout("perturb", TRUTH, "--sigma-t", 0.05, "--sigma-r", 5, "--seed", 1)),
+    ("generate", "generate.schema.json", lambda o: o.pile()),
+    ("generate --kind mix", "generate.schema.json",
+     lambda o: o.stdout("generate", "--kind", "mix", "--objects", 6, "--seed", 2, "--container", "pallet")),
+    ("generate --count 2 index.json", "index.schema.json", lambda o: o.index()),
+    ("generate --count 2 pile", "generate.schema.json",
+     lambda o: json.loads((o.dir / "dataset" / o.index()["piles"][0]["file"]).read_text())),
+    ("oracle", "oracle.schema.json", lambda o: (o.pile(), o.stdout("oracle", "pile.json", *SHORT))[1]),
+    ("oracle --agree", "agree.schema.json",
+     lambda o: (o.pile(), o.stdout("oracle", "pile.json", "--agree", *SHORT))[1]),
+    ("agree index.json", "agree.schema.json",
+     lambda o: (o.index(), o.stdout("agree", "dataset/index.json", *SHORT))[1]),
+    ("scan --report", "scan.schema.json", lambda o: o.scan()),
+    ("scan --no-noise --no-visibility", "scan.schema.json",
+     lambda o: o.stdout("scan", TRUTH, "--resolution-scale", 0.1, "--no-noise", "--no-visibility")),
+    ("scan --scene-out", "scene.schema.json", lambda o: (o.scan(), json.loads((o.dir / "scanned.json").read_text()))[1]),
+]
+MAKERS = {what: make for what, _, make in REPORTS}
+
+
+@pytest.fixture(scope="module")
+def outputs(tmp_path_factory):
+    return Outputs(tmp_path_factory.mktemp("cli"))
+
+
+@pytest.mark.parametrize("what,schema", [r[:2] for r in REPORTS], ids=[r[0] for r in REPORTS])
+def test_cli_output_matches_its_schema(outputs, what, schema):
+    assert_valid(schema, outputs.report(what))
+
+
+def test_reports_exercise_the_optional_fields(outputs):
+    """The reports above reach the schemas' optional branches, so those are checked too."""
+    made = {what: outputs.report(what) for what in MAKERS}
+    text = {what: json.dumps(doc) for what, doc in made.items()}
+    for key in ("verified_moved", "undetermined_because", "hold", "note", "settle_lps", "displaced", "pairs"):
+        assert any(f'"{key}"' in t for t in text.values()), key
+    analyses = [doc for what, doc in made.items() if what.startswith("analyze")]
+    assert {c["type"] for a in analyses for c in a["contacts"]} == {"face-face", "edge-face", "vertex-face", "edge-edge"}
+    assert {a["equilibrium"] for a in analyses} == {True, False}
+    assert {doc["outcome"] for what, doc in made.items() if what.startswith("plan")} >= {"complete", "cannot_stand"}
+    assert made["refine named poses"]["objects"][0]["pose"]["position"].keys() == {"x", "y", "z"}
+    assert made["scan --no-noise --no-visibility"]["objects"][0]["visible_fraction"] is None
+
+
+# --- the schemas reject what is wrong -------------------------------------------
+
+def _set(path, value):
+    def mutate(doc):
+        *parents, last = path
+        for key in parents:
+            doc = doc[key]
+        doc[last] = value
+    return mutate
+
+
+def _delete(path):
+    def mutate(doc):
+        *parents, last = path
+        for key in parents:
+            doc = doc[key]
+        del doc[last]
+    return mutate
+
+
+COMPOUND = {"type": "compound", "parts": [{"type": "box", "size": [1, 1, 1]}]}
+WRONG = [
+    ("object without id", "scene.schema.json", "perturb", _delete(["objects", 0, "id"])),
+    ("empty id", "scene.schema.json", "perturb", _set(["objects", 0, "id"], "")),
+    ("orientation of 3 numbers", "scene.schema.json", "perturb", _set(["objects", 0, "pose", "orientation"], [0, 0, 1])),
+    ("named orientation without w", "scene.schema.json", "perturb",
+     _set(["objects", 0, "pose", "orientation"], {"x": 0, "y": 0, "z": 0})),
+    ("orientation and rpy", "scene.schema.json", "perturb", _set(["objects", 0, "pose", "rpy"], [0, 0, 0])),
+    ("pose without position", "scene.schema.json", "perturb", _delete(["objects", 0, "pose", "position"])),
+    ("unknown shape type", "scene.schema.json", "perturb", _set(["objects", 0, "shape", "type"], "sphere")),
+    ("box without size", "scene.schema.json", "perturb", _delete(["objects", 0, "shape", "size"])),
+    ("compound in a compound", "scene.schema.json", "perturb",
+     _set(["objects", 0, "shape"], {"type": "compound", "parts": [COMPOUND]})),
+    ("compound without parts", "scene.schema.json", "perturb",
+     _set(["objects", 0, "shape"], {"type": "compound", "parts": []})),
+    ("2 segments", "scene.schema.json", "perturb",
+     _set(["objects", 0, "shape"], {"type": "cylinder", "radius": 0.1, "height": 0.2, "segments": 2})),
+    ("zero mass", "scene.schema.json", "perturb", _set(["objects", 0, "mass"], 0)),
+    ("mass of 3 numbers", "scene.schema.json", "perturb", _set(["objects", 0, "mass"], [1, 2, 3])),
+    ("negative friction", "scene.schema.json", "perturb", _set(["objects", 0, "friction"], -0.1)),
+    ("static as a string", "scene.schema.json", "perturb", _set(["objects", 0, "static"], "yes")),
+    ("unknown material", "scene.schema.json", "perturb", _set(["objects", 0, "material"], "plastic")),
+    ("reflectivity above 1", "scene.schema.json", "perturb", _set(["objects", 0, "material"], {"reflectivity": 1.5})),
+    ("zero up", "scene.schema.json", "perturb", _set(["up"], [0, 0, 0])),
+    ("unknown container", "scene.schema.json", "perturb", _set(["container", "type"], "iso40")),
+    ("no objects", "scene.schema.json", "perturb", _delete(["objects"])),
+    ("contact of unknown type", "analyze.schema.json", "analyze truth", _set(["contacts", 0, "type"], "face-edge")),
+    ("contact normal of 2 numbers", "analyze.schema.json", "analyze truth", _set(["contacts", 0, "normal"], [0, 1])),
+    ("negative cost", "analyze.schema.json", "analyze truth", _set(["objects", 0, "cost"], -1)),
+    ("unknown friction model", "analyze.schema.json", "analyze truth", _set(["friction_model"], "coulomb")),
+    ("undetermined without a reason", "analyze.schema.json", "analyze truth", _set(["objects", 0, "determined"], False)),
+    ("unknown plan outcome", "plan.schema.json", "plan truth", _set(["outcome"], "done")),
+    ("refined scene without refinement", "refine.schema.json", "refine detected", _delete(["refinement"])),
+    ("unknown refine method", "refine.schema.json", "refine detected", _set(["refinement", "method"], "auto")),
+    ("run analysis without safest", "run.schema.json", "run --out", _delete(["analysis", "safest"])),
+    ("run scene object without shape", "run.schema.json", "run --out", _delete(["scene", "objects", 0, "shape"])),
+    ("negative overlap depth", "validate.schema.json", "validate overlapping", _set(["overlaps", 0, "depth"], -0.1)),
+    ("negative ipe", "compare.schema.json", "compare", _set(["ipe"], -1.0)),
+    ("negative oracle translation", "oracle.schema.json", "oracle", _set(["removals", 0, "max_translation"], -1.0)),
+    ("unknown contact normal", "oracle.schema.json", "oracle", _set(["oracle", "contact_normal"], "gjk")),
+    ("precision as a string", "agree.schema.json", "agree index.json",
+     _set(["total", "local", "removal", "precision"], "1.0")),
+    ("unknown disagreement cause", "agree.schema.json", "agree index.json",
+     _set(["total", "local", "pair_disagreements_by_cause", "fell"], 1)),
+    ("visible fraction above 1", "scan.schema.json", "scan --report", _set(["objects", 0, "visible_fraction"], 1.5)),
+    ("index pile of unknown kind", "index.schema.json", "generate --count 2 index.json", _set(["piles", 0, "kind"], "cube")),
+    ("generated pile without settling", "generate.schema.json", "generate", _delete(["generation", "settling"])),
+]
+
+# Extensions the schemas must allow: fields kept by unpile, and planned report fields.
+RIGHT = [
+    ("unknown fields everywhere", "scene.schema.json", "perturb",
+     lambda d: (d["objects"][0].update(sku=42), d["objects"][0]["pose"].update(frame_id="map"))),
+    ("named pose", "scene.schema.json", "perturb",
+     _set(["objects", 0, "pose"], {"position": {"x": 1, "y": 2, "z": 0.5}, "orientation": {"x": 0, "y": 0, "z": 0, "w": 1}})),
+    ("named container position", "scene.schema.json", "perturb", _set(["container", "position"], {"x": 0, "y": 0, "z": 0})),
+    ("compare units", "compare.schema.json", "compare", _set(["units"], {"ipe": "m", "rpe": "m", "per": "%"})),
+    ("undefined precision as null", "agree.schema.json", "agree index.json",
+     _set(["total", "local", "removal", "precision"], None)),
+    ("undefined recall as null", "agree.schema.json", "agree index.json", _set(["piles", 0, "local", "pair", "recall"], None)),
+]
+
+
+def _mutated(outputs, base, mutate):
+    original = outputs.report(base)
+    doc = copy.deepcopy(original)
+    mutate(doc)
+    assert doc != original
+    return original, doc
+
+
+@pytest.mark.parametrize("what,schema,base,mutate", WRONG, ids=[w[0] for w in WRONG])
+def test_schema_rejects_a_wrong_document(outputs, what, schema, base, mutate):
+    original, wrong = _mutated(outputs, base, mutate)
+    assert_valid(schema, original)
+    assert_invalid(schema, wrong)
+
+
+@pytest.mark.parametrize("what,schema,base,mutate", RIGHT, ids=[r[0] for r in RIGHT])
+def test_schema_accepts_an_extension(outputs, what, schema, base, mutate):
+    _, extended = _mutated(outputs, base, mutate)
+    assert_valid(schema, extended)
