@@ -54,4 +54,4 @@ set_tests_properties(package.installed_consumer package.subproject PROPERTIES TI
 # docs/schema against every bundled scene and every report the CLI writes, judged
 # by Debian's python3-jsonschema (scripts/install-deps.sh).
 add_test(NAME schema.pytest COMMAND /usr/bin/python3 -m pytest -q ${CMAKE_CURRENT_SOURCE_DIR}/schema)
-set_tests_properties(schema.pytest PROPERTIES ENVIRONMENT UNPILE_BINARY=$<TARGET_FILE:unpile_cli> TIMEOUT 300)
+set_tests_properties(schema.pytest PROPERTIES ENVIRONMENT "UNPILE_BINARY=$<TARGET_FILE:unpile_cli>;PYTHONDONTWRITEBYTECODE=1" TIMEOUT 300)
