@@ -9,7 +9,6 @@ import copy
 import json
 import os
 import subprocess
-from pathlib import Path
 
 import jsonschema
 import pytest
@@ -122,7 +121,7 @@ class Outputs:
         return json.loads((self.dir / name).read_text())
 
     def refined(self):
-        return self.once("refined", lambda: self.file("refined.json", "refine", EXAMPLES / "boxes20_detected.json"))
+        return self.once("refined", lambda: self.file("refined.json", "refine", DETECTED))
 
     def named_detected(self):
         """boxes20_detected.json with every pose in the geometry_msgs/Pose named form."""
@@ -147,6 +146,13 @@ class Outputs:
             return json.loads((self.dir / "dataset" / "index.json").read_text())
         return self.once("index", make)
 
+    def agreement(self):
+        """agree on the dataset, keeping the oracle reports in oracles/."""
+        def make():
+            self.index()
+            return self.file("agree.json", "agree", "dataset/index.json", "--oracle-dir", "oracles", *SHORT)
+        return self.once("agreement", make)
+
     def scan(self):
         def make():
             unpile("scan", EXAMPLES / "boxes20_truth.json", "--sensor", "kinect", "--resolution-scale", 0.1,
@@ -156,7 +162,7 @@ class Outputs:
 
 
 TRUTH, DETECTED, NOISY = (EXAMPLES / f"boxes20_{k}.json" for k in ("truth", "detected", "noisy"))
-SHORT = ("--duration", 0.5)  # oracle runs: enough for 6 boxes to fall, short for the suite
+SHORT = ("--duration", 0.5)  # short simulations: the reports' form is under test, not their answers
 
 # (what, schema, how to get it from Outputs)
 REPORTS = [
@@ -183,7 +189,7 @@ REPORTS = [
      lambda o: (o.refined(), o.stdout("compare", "refined.json", TRUTH, "--initial", DETECTED))[1]),
     ("perturb", "scene.schema.json", lambda o: o.stdout("perturb", TRUTH, "--sigma-t", 0.05, "--sigma-r", 5, "--seed", 1)),
     ("generate", "generate.schema.json", lambda o: o.pile()),
-    ("generate --kind mix", "generate.schema.json",
+    ("generate --kind mix --container pallet", "generate.schema.json",
      lambda o: o.stdout("generate", "--kind", "mix", "--objects", 6, "--seed", 2, "--container", "pallet")),
     ("generate --count 2 index.json", "index.schema.json", lambda o: o.index()),
     ("generate --count 2 pile", "generate.schema.json",
@@ -191,8 +197,11 @@ REPORTS = [
     ("oracle", "oracle.schema.json", lambda o: (o.pile(), o.stdout("oracle", "pile.json", *SHORT))[1]),
     ("oracle --agree", "agree.schema.json",
      lambda o: (o.pile(), o.stdout("oracle", "pile.json", "--agree", *SHORT))[1]),
-    ("agree index.json", "agree.schema.json",
-     lambda o: (o.index(), o.stdout("agree", "dataset/index.json", *SHORT))[1]),
+    ("agree index.json", "agree.schema.json", lambda o: o.agreement()),
+    ("agree --oracle-dir: a stored oracle report", "oracle.schema.json",
+     lambda o: (o.agreement(), json.loads((o.dir / "oracles" / "box-000001.oracle.json").read_text()))[1]),
+    ("agree --merge", "agree.schema.json",
+     lambda o: (o.agreement(), o.stdout("agree", "--merge", "agree.json", "agree.json"))[1]),
     ("scan --report", "scan.schema.json", lambda o: o.scan()),
     ("scan --no-noise --no-visibility", "scan.schema.json",
      lambda o: o.stdout("scan", TRUTH, "--resolution-scale", 0.1, "--no-noise", "--no-visibility")),
