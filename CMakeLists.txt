@@ -21,7 +21,8 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(CLP REQUIRED IMPORTED_TARGET clp)
 # Bullet's double-precision build, used as an independent reference in tests and benchmarks.
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
-find_package(Threads REQUIRED)
+# The one parallel loop (src/core/parallel.hpp; Debian libtbb-dev 2021.8, oneTBB).
+find_package(TBB REQUIRED)
 # Ray casting for simulated range scans (Debian libembree-dev 3.13).
 find_package(embree 3 REQUIRED)
 
@@ -67,7 +68,7 @@ unpile_module(contacts
 unpile_module(statics
   SOURCES src/statics/equilibrium.cpp src/statics/support.cpp
   PUBLIC unpile::contacts
-  PRIVATE PkgConfig::CLP Threads::Threads)
+  PRIVATE PkgConfig::CLP TBB::tbb)
 
 unpile_module(decision
   SOURCES src/decision/decision.cpp src/decision/plan.cpp
@@ -82,14 +83,14 @@ unpile_module(report
 unpile_module(sensing
   SOURCES src/sensing/sensor.cpp src/sensing/scan.cpp src/sensing/cloud_io.cpp
   PUBLIC unpile::scene
-  PRIVATE embree Threads::Threads)
+  PRIVATE embree TBB::tbb)
 
 # Physics-settled piles, removal ground truth and agreement (Bullet, double build, margin 0).
 unpile_module(simulation
   SOURCES src/simulation/physics_world.cpp src/simulation/generate.cpp src/simulation/oracle.cpp
           src/simulation/agreement.cpp src/simulation/dataset.cpp src/simulation/verify.cpp
   PUBLIC unpile::decision unpile::io
-  PRIVATE PkgConfig::BULLET Threads::Threads)
+  PRIVATE PkgConfig::BULLET TBB::tbb)
 
 add_library(unpile INTERFACE)
 target_link_libraries(unpile INTERFACE unpile::geometry unpile::scene unpile::io unpile::refine

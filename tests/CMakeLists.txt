@@ -12,9 +12,12 @@ function(unpile_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-foreach(module geometry scene io refine cli contacts statics decision sensing simulation)
+foreach(module core geometry scene io refine cli contacts statics decision sensing simulation)
   file(GLOB ${module}_sources CONFIGURE_DEPENDS ${module}/*_test.cpp)
 endforeach()
+# The parallel loop is private to the modules (src/core/parallel.hpp): its test reaches into src.
+unpile_test(core_tests SOURCES ${core_sources} LIBS unpile::core TBB::tbb)
+target_include_directories(core_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 unpile_test(geometry_tests SOURCES ${geometry_sources} LIBS unpile::geometry PkgConfig::BULLET)
 if(scene_sources)
   unpile_test(scene_tests SOURCES ${scene_sources} LIBS unpile::scene)

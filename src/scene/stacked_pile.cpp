@@ -1,9 +1,9 @@
+#include <unpile/core/random.hpp>
 #include <unpile/scene/container.hpp>
 #include <unpile/scene/stacked_pile.hpp>
 
 #include <cmath>
 #include <numbers>
-#include <random>
 #include <stdexcept>
 #include <vector>
 
@@ -24,9 +24,7 @@ std::string label(char prefix, int number) {
 Scene stackedBoxPile(const StackedPileOptions& o) {
   Scene scene;
   scene.objects = iso20Container(Vec3::Zero(), 0.5);
-  std::mt19937_64 rng(o.seed);
-  // Uniform in [lo, hi) from the raw engine bits: identical on every platform.
-  auto uniform = [&](double lo, double hi) { return lo + (hi - lo) * static_cast<double>(rng() >> 11) * 0x1.0p-53; };
+  Random rng(o.seed);  // integers are taken modulo n from its raw bits, as the bundled piles were made
 
   // The next piece of a column (no draw at all for boxes: their piles stay as they were).
   auto nextPiece = [&](bool lying_below) {
@@ -34,11 +32,11 @@ Scene stackedBoxPile(const StackedPileOptions& o) {
     switch (o.kind) {
       case PileKind::kBox: return Piece::kBox;
       case PileKind::kBarrel: return Piece::kBarrel;
-      case PileKind::kCylinder: return uniform(0, 1) < o.lying_fraction ? Piece::kLying : Piece::kUpright;
+      case PileKind::kCylinder: return rng.uniform(0, 1) < o.lying_fraction ? Piece::kLying : Piece::kUpright;
       case PileKind::kMix: {
-        const Piece round = uniform(0, 1) < o.lying_fraction ? Piece::kLying : Piece::kUpright;
+        const Piece round = rng.uniform(0, 1) < o.lying_fraction ? Piece::kLying : Piece::kUpright;
         const Piece pieces[] = {Piece::kBox, round, Piece::kBarrel};
-        return pieces[rng() % 3];
+        return pieces[rng.bits() % 3];
       }
     }
     return Piece::kBox;
@@ -68,15 +66,15 @@ Scene stackedBoxPile(const StackedPileOptions& o) {
     const int row = cell / columns_across, across = cell % columns_across;
     const double x = Iso20::kLength - o.cell * (row + 0.5);
     const double y = (across - 0.5 * (columns_across - 1)) * o.cell;
-    const int height = 1 + static_cast<int>(rng() % o.max_per_column);
+    const int height = 1 + static_cast<int>(rng.bits() % o.max_per_column);
     double& z = tops[cell].z;
     bool& lying_below = tops[cell].lying_below;
     for (int level = 0; level < height && placed < o.boxes; ++level) {
       const Piece piece = nextPiece(lying_below);
       SceneObject object;
       if (piece == Piece::kBox) {
-        const Vec3 size(uniform(o.min_side, o.max_side), uniform(o.min_side, o.max_side),
-                        uniform(o.min_height, o.max_height));
+        const Vec3 size(rng.uniform(o.min_side, o.max_side), rng.uniform(o.min_side, o.max_side),
+                        rng.uniform(o.min_height, o.max_height));
         if (z + size.z() > Iso20::kHeight) break;
         object.id = label('B', ++placed);
         object.shape = Shape(ConvexPolyhedron::box(size));
@@ -84,12 +82,13 @@ Scene stackedBoxPile(const StackedPileOptions& o) {
         // the order of the draws is the compiler's (GCC: y first), kept so that box
         // piles stay what they were.
         object.X_WO.translation() =
-            Vec3(x + uniform(-o.jitter, o.jitter), y + uniform(-o.jitter, o.jitter), z + 0.5 * size.z());
+            Vec3(x + rng.uniform(-o.jitter, o.jitter), y + rng.uniform(-o.jitter, o.jitter), z + 0.5 * size.z());
         z += size.z();
       } else if (piece == Piece::kLying) {
         // Axis along y; turned half a segment about it so that a facet is at the bottom
         // (and, for a multiple of 4 segments, at the top).
-        const double radius = 0.5 * uniform(o.min_height, o.max_height), length = uniform(o.min_side, o.max_side);
+        const double radius = 0.5 * rng.uniform(o.min_height, o.max_height);
+        const double length = rng.uniform(o.min_side, o.max_side);
         const double half_height = radius * std::cos(std::numbers::pi / o.segments);
         if (z + 2 * half_height > Iso20::kHeight) break;
         object.id = label('C', ++placed);
@@ -97,18 +96,19 @@ Scene stackedBoxPile(const StackedPileOptions& o) {
         object.X_WO.linear() = (Eigen::AngleAxisd(-0.5 * std::numbers::pi, Vec3::UnitX()) *
                                 Eigen::AngleAxisd(std::numbers::pi / o.segments, Vec3::UnitZ()))
                                    .toRotationMatrix();
-        object.X_WO.translation() = Vec3(x, y + uniform(-o.jitter, o.jitter), z + half_height);
+        object.X_WO.translation() = Vec3(x, y + rng.uniform(-o.jitter, o.jitter), z + half_height);
         z += 2 * half_height;
         lying_below = true;
       } else {
         const bool barrel = piece == Piece::kBarrel;
-        const double widest = 0.5 * uniform(o.min_side, o.max_side), h = uniform(o.min_height, o.max_height);
+        const double widest = 0.5 * rng.uniform(o.min_side, o.max_side);
+        const double h = rng.uniform(o.min_height, o.max_height);
         if (z + h > Iso20::kHeight) break;
         object.id = label(barrel ? 'R' : 'C', ++placed);
         object.shape = Shape(barrel ? ConvexPolyhedron::barrel(widest / o.barrel_bulge, widest, h, o.segments)
                                     : ConvexPolyhedron::cylinder(widest, h, o.segments));
-        const double dx = uniform(-o.jitter, o.jitter);
-        const double dy = uniform(-o.jitter, o.jitter);
+        const double dx = rng.uniform(-o.jitter, o.jitter);
+        const double dy = rng.uniform(-o.jitter, o.jitter);
         object.X_WO.translation() = Vec3(x + dx, y + dy, z + 0.5 * h);
         z += h;
       }

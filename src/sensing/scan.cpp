@@ -1,16 +1,18 @@
 #include <unpile/sensing/scan.hpp>
 
+#include <unpile/core/random.hpp>
+
+#include "core/parallel.hpp"
+
 #include <embree3/rtcore.h>
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <limits>
 #include <numbers>
 #include <stdexcept>
 #include <string>
-#include <thread>
 
 namespace unpile::sensing {
 namespace {
@@ -20,48 +22,6 @@ namespace {
 // intersects in single precision, about 1e-6 m at container distances).
 constexpr double kOcclusionMargin = 1e-4;     // m
 constexpr double kOcclusionMarginRel = 1e-5;  // of the distance
-
-// Counter-based random numbers: one independent stream per ray, so that the
-// scan does not depend on the number of threads or the order of the rays.
-class RayRandom {
- public:
-  RayRandom(std::uint64_t seed, std::uint64_t ray) : state_(mix(mix(seed) ^ (ray * 0xd1b54a32d192ed03ULL))) {}
-  double uniform() { return static_cast<double>(mix(state_++) >> 11) * 0x1.0p-53; }  // [0, 1)
-  double gaussian() {  // Box-Muller, first value only
-    const double u1 = 1.0 - uniform();  // (0, 1]
-    const double u2 = uniform();
-    return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
-  }
-
- private:
-  static std::uint64_t mix(std::uint64_t x) {  // SplitMix64 finaliser
-    x += 0x9e3779b97f4a7c15ULL;
-    x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
-    x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
-    return x ^ (x >> 31);
-  }
-  std::uint64_t state_;
-};
-
-template <class F>
-void parallelFor(int count, int threads, int chunk, const F& body) {
-  if (count <= 0) return;
-  if (threads <= 0) threads = std::max(1u, std::thread::hardware_concurrency());
-  threads = std::min(threads, (count + chunk - 1) / chunk);
-  std::atomic<int> next{0};
-  auto worker = [&] {
-    for (int begin; (begin = next.fetch_add(chunk)) < count;)
-      for (int k = begin; k < std::min(count, begin + chunk); ++k) body(k);
-  };
-  if (threads <= 1) {
-    worker();
-    return;
-  }
-  std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
-  worker();
-  for (std::thread& t : pool) t.join();
-}
 
 struct Triangle {
   Vec3 a, b, c;
@@ -238,26 +198,29 @@ ScanResult scan(const Scene& scene, const ScanOptions& options) {
     Vec3 p = Vec3::Zero();
   };
   std::vector<Slot> slots(result.rays);
-  parallelFor(result.rays, options.threads, 1024, [&](int k) {
-    const int col = k % sensor.cols, row = k / sensor.cols;
-    const Vec3 d = R_WS * sensor.rayDirection(col, row);
-    const EmbreeScene::Hit hit = rt.intersect(o, d, sensor.max_range);
-    if (hit.object < 0 || hit.t < sensor.min_range) return;  // nothing, or blocked too near
-    Slot& s = slots[k];
-    s.object = hit.object;
-    RayRandom random(options.seed, static_cast<std::uint64_t>(k));
-    const double u_drop = random.uniform();
-    const double noise = random.gaussian();
-    if (options.dropout && sensor.dropout) {
-      const SceneObject& obj = scene.objects[hit.object];
-      const double rho = obj.reflectivity.value_or(sensor.default_reflectivity);
-      const double n = hit.ng.norm();
-      const double cos_incidence = n > 0.0 ? hit.ng.dot(d) / n : 1.0;
-      if (u_drop >= sensor.returnProbability(rho, cos_incidence, hit.t)) return;
+  // One random stream per row of rays: the draws do not depend on the threads.
+  parallelFor(sensor.rows, options.threads, [&](int row) {
+    Random random = Random::stream(options.seed, static_cast<std::uint64_t>(row));
+    for (int col = 0; col < sensor.cols; ++col) {
+      const int k = row * sensor.cols + col;
+      const Vec3 d = R_WS * sensor.rayDirection(col, row);
+      const EmbreeScene::Hit hit = rt.intersect(o, d, sensor.max_range);
+      if (hit.object < 0 || hit.t < sensor.min_range) continue;  // nothing, or blocked too near
+      Slot& s = slots[k];
+      s.object = hit.object;
+      const double u_drop = random.uniform();
+      const double noise = random.gaussian();
+      if (options.dropout && sensor.dropout) {
+        const SceneObject& obj = scene.objects[hit.object];
+        const double rho = obj.reflectivity.value_or(sensor.default_reflectivity);
+        const double n = hit.ng.norm();
+        const double cos_incidence = n > 0.0 ? hit.ng.dot(d) / n : 1.0;
+        if (u_drop >= sensor.returnProbability(rho, cos_incidence, hit.t)) continue;
+      }
+      const double range = hit.t + (options.noise ? sensor.sigma(hit.t) * noise : 0.0);
+      s.returned = true;
+      s.p = o + std::max(range, 0.0) * d;
     }
-    const double range = hit.t + (options.noise ? sensor.sigma(hit.t) * noise : 0.0);
-    s.returned = true;
-    s.p = o + std::max(range, 0.0) * d;
   });
   for (int k = 0; k < result.rays; ++k) {
     const Slot& s = slots[k];
@@ -282,7 +245,7 @@ ScanResult scan(const Scene& scene, const ScanOptions& options) {
   for (std::size_t i = 0; i < scene.objects.size(); ++i)
     wanted[i] = options.visibility && (options.static_visibility || !scene.objects[i].is_static);
   const Mat3 R_SW = R_WS.transpose();
-  parallelFor(static_cast<int>(tris.size()), options.threads, 4, [&](int t) {
+  parallelFor(static_cast<int>(tris.size()), options.threads, [&](int t) {
     const Triangle& tri = tris[t];
     const Vec3 ab = tri.b - tri.a, ac = tri.c - tri.a;
     tri_area[t] = 0.5 * ab.cross(ac).norm();

@@ -1,19 +1,18 @@
 #include <unpile/simulation/dataset.hpp>
 
+#include <unpile/core/random.hpp>
 #include <unpile/io/scene_io.hpp>
-#include <unpile/simulation/random.hpp>
+
+#include "core/parallel.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <cstdio>
-#include <exception>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <mutex>
 #include <optional>
 #include <stdexcept>
-#include <thread>
 
 namespace unpile {
 
@@ -126,53 +125,36 @@ nlohmann::json writeDataset(const DatasetOptions& o) {
     }
 
   std::vector<nlohmann::json> results(jobs.size());
-  std::atomic<size_t> next{0};
   std::mutex mutex;
   int done = 0;
-  std::exception_ptr failure;
-  auto worker = [&] {
+  parallelFor(static_cast<int>(jobs.size()), o.threads, [&](int k) {
+    GenerateOptions g = o.pile;
+    g.kind = jobs[k].kind;
+    g.seed = jobs[k].seed;
+    g.objects = o.sizes.objectsFor(jobs[k].seed);
+    g.progress = nullptr;
+    const std::string file = datasetFileName(g.kind, g.seed);
+    nlohmann::json entry = {{"kind", toString(g.kind)}, {"seed", g.seed}, {"objects", g.objects}};
+    std::optional<GeneratedPile> pile;
     try {
-      for (size_t k = next++; k < jobs.size(); k = next++) {
-        GenerateOptions g = o.pile;
-        g.kind = jobs[k].kind;
-        g.seed = jobs[k].seed;
-        g.objects = o.sizes.objectsFor(jobs[k].seed);
-        g.progress = nullptr;
-        const std::string file = datasetFileName(g.kind, g.seed);
-        nlohmann::json entry = {{"kind", toString(g.kind)}, {"seed", g.seed}, {"objects", g.objects}};
-        std::optional<GeneratedPile> pile;
-        try {
-          pile = generatePile(g);
-        } catch (const std::runtime_error& e) {  // a physical outcome (the pile does not fit): a value
-          entry["file"] = nullptr;
-          entry["error"] = e.what();
-        }
-        if (pile) {
-          writeJson(pile->json, (fs::path(o.out_dir) / file).string());
-          entry["file"] = file;
-          entry["settled"] = pile->stats.settled;
-          entry["simulated_time"] = pile->stats.simulated_time;
-          entry["max_penetration"] = pile->stats.max_penetration;
-          entry["lost"] = pile->stats.lost.size();
-        }
-        results[k] = entry;
-        std::lock_guard<std::mutex> lock(mutex);
-        ++done;
-        if (o.progress) o.progress(done, static_cast<int>(jobs.size()), file);
-      }
-    } catch (...) {
-      std::lock_guard<std::mutex> lock(mutex);
-      if (!failure) failure = std::current_exception();
-      next = jobs.size();
+      pile = generatePile(g);
+    } catch (const std::runtime_error& e) {  // a physical outcome (the pile does not fit): a value
+      entry["file"] = nullptr;
+      entry["error"] = e.what();
     }
-  };
-  int threads = o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  threads = std::max(1, std::min<int>(threads, static_cast<int>(jobs.size())));
-  std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
-  worker();
-  for (std::thread& t : pool) t.join();
-  if (failure) std::rethrow_exception(failure);
+    if (pile) {
+      writeJson(pile->json, (fs::path(o.out_dir) / file).string());
+      entry["file"] = file;
+      entry["settled"] = pile->stats.settled;
+      entry["simulated_time"] = pile->stats.simulated_time;
+      entry["max_penetration"] = pile->stats.max_penetration;
+      entry["lost"] = pile->stats.lost.size();
+    }
+    results[k] = entry;
+    std::lock_guard<std::mutex> lock(mutex);
+    ++done;
+    if (o.progress) o.progress(done, static_cast<int>(jobs.size()), file);
+  });
 
   for (const nlohmann::json& e : results)
     if (!e.is_null()) entries[{e["kind"].get<std::string>(), e["seed"].get<std::uint64_t>()}] = e;

@@ -1,9 +1,9 @@
 #include <unpile/simulation/generate.hpp>
 
+#include <unpile/core/random.hpp>
 #include <unpile/io/scene_io.hpp>
 #include <unpile/scene/container.hpp>
 #include <unpile/scene/overlaps.hpp>
-#include <unpile/simulation/random.hpp>
 
 #include <LinearMath/btScalar.h>
 

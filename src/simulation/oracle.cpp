@@ -1,15 +1,15 @@
 #include <unpile/simulation/oracle.hpp>
-#include <unpile/simulation/random.hpp>
+
+#include <unpile/core/random.hpp>
+
+#include "core/parallel.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
-#include <exception>
 #include <memory>
 #include <mutex>
 #include <numbers>
 #include <stdexcept>
-#include <thread>
 
 namespace unpile {
 namespace {
@@ -93,33 +93,17 @@ OracleResult runOnce(const Scene& scene, const OracleOptions& o) {
   }
 
   std::vector<Trace> traces(tasks.size());
-  std::atomic<size_t> next{0};
   std::mutex progress_mutex;
   int done = 0;
-  std::exception_ptr failure;
-  auto worker = [&] {
-    try {
-      std::unique_ptr<PhysicsWorld> world;
-      for (size_t k = next++; k < tasks.size(); k = next++) {
-        if (!world || !o.reuse_world) world = std::make_unique<PhysicsWorld>(scene, runner.materials_, o.physics);
-        traces[k] = runner.run(*world, tasks[k]);
-        std::lock_guard<std::mutex> lock(progress_mutex);
-        ++done;
-        if (o.progress) o.progress(done, static_cast<int>(tasks.size()));
-      }
-    } catch (...) {
-      std::lock_guard<std::mutex> lock(progress_mutex);
-      if (!failure) failure = std::current_exception();
-      next = tasks.size();
-    }
-  };
-  int threads = o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  threads = std::max(1, std::min<int>(threads, static_cast<int>(tasks.size())));
-  std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
-  worker();
-  for (std::thread& t : pool) t.join();
-  if (failure) std::rethrow_exception(failure);
+  auto newWorld = [&] { return std::make_unique<PhysicsWorld>(scene, runner.materials_, o.physics); };
+  parallelFor(static_cast<int>(tasks.size()), o.threads, newWorld,
+              [&](std::unique_ptr<PhysicsWorld>& world, int k) {
+                if (!o.reuse_world) world = newWorld();
+                traces[k] = runner.run(*world, tasks[k]);
+                std::lock_guard<std::mutex> lock(progress_mutex);
+                ++done;
+                if (o.progress) o.progress(done, static_cast<int>(tasks.size()));
+              });
 
   OracleResult result;
   const Trace& control = traces[0];

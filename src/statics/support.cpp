@@ -1,11 +1,11 @@
 #include <unpile/statics/support.hpp>
 
+#include "core/parallel.hpp"
+
 #include <algorithm>
-#include <atomic>
 #include <memory>
 #include <mutex>
 #include <set>
-#include <thread>
 
 namespace unpile {
 namespace {
@@ -40,19 +40,6 @@ std::vector<int> componentOf(const EquilibriumSolver& solver, const Scene& scene
   }
   std::sort(component.begin(), component.end());
   return component;
-}
-
-template <typename Work>
-void parallelFor(int count, int threads, Work work) {
-  const int n = std::max(1, std::min(count, threads > 0 ? threads : static_cast<int>(std::thread::hardware_concurrency())));
-  std::atomic<int> next{0};
-  std::vector<std::thread> pool;
-  auto run = [&] {
-    for (int i = next++; i < count; i = next++) work(i);
-  };
-  for (int t = 1; t < n; ++t) pool.emplace_back(run);
-  run();
-  for (std::thread& t : pool) t.join();
 }
 
 }  // namespace

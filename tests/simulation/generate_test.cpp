@@ -3,7 +3,6 @@
 #include <unpile/io/scene_io.hpp>
 #include <unpile/scene/overlaps.hpp>
 #include <unpile/simulation/generate.hpp>
-#include <unpile/simulation/random.hpp>
 
 #include <gtest/gtest.h>
 
@@ -20,24 +19,6 @@ GenerateOptions small(PileKind kind, int objects, std::uint64_t seed) {
   o.objects = objects;
   o.seed = seed;
   return o;
-}
-
-TEST(Random, SameSeedSameNumbersAndUniformRange) {
-  Random a(7), b(7);
-  double lo = 1, hi = 0;
-  for (int i = 0; i < 1000; ++i) {
-    const double u = a.uniform();
-    EXPECT_EQ(u, b.uniform());
-    lo = std::min(lo, u);
-    hi = std::max(hi, u);
-  }
-  EXPECT_GE(lo, 0.0);
-  EXPECT_LT(hi, 1.0);
-  EXPECT_LT(lo, 0.01);
-  EXPECT_GT(hi, 0.99);
-  // the first output of mt19937_64 seeded with 7 is fixed by the standard
-  EXPECT_EQ(Random(7).uniform(), static_cast<double>(std::mt19937_64(7)() >> 11) * 0x1.0p-53);
-  EXPECT_NEAR(Random(3).rotation().norm(), 1.0, 1e-15);
 }
 
 TEST(Generate, SameSeedGivesTheSameBytes) {

@@ -1,0 +1,34 @@
+#pragma once
+// The one parallel loop of the library (oneTBB; private to the modules that link
+// TBB::tbb). Bodies write their results into per-index slots, so the output
+// does not depend on the schedule or on the number of threads.
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+namespace unpile {
+
+// `threads` <= 0: every core; N: at most N threads.
+inline tbb::task_arena threadArena(int threads) {
+  return tbb::task_arena(threads > 0 ? threads : tbb::task_arena::automatic);
+}
+
+// body(i) for every i in [0, count), on up to `threads` threads. The first
+// exception a body throws cancels the indices not started yet and is rethrown here.
+template <class Body>
+void parallelFor(int count, int threads, const Body& body) {
+  if (count <= 0) return;
+  threadArena(threads).execute([&] { tbb::parallel_for(0, count, [&](int i) { body(i); }); });
+}
+
+// The same with one State per worker thread, made by make() when a thread first
+// needs it and reused for its later indices (state that is costly to build,
+// e.g. a physics world): body(state, i).
+template <class Make, class Body>
+void parallelFor(int count, int threads, const Make& make, const Body& body) {
+  if (count <= 0) return;
+  tbb::enumerable_thread_specific<decltype(make())> states(make);
+  threadArena(threads).execute([&] { tbb::parallel_for(0, count, [&](int i) { body(states.local(), i); }); });
+}
+
+}  // namespace unpile
