@@ -44,7 +44,7 @@ Action addAnalyze(CLI::App& app) {
       v.oracle.threads = options.support.threads;
       verifyRemovals(doc.scene, analysis, v);
     }
-    if (*format == "table") writeText(costTable(doc, analysis), *out);
+    if (*format == "table") writeText(costTable(analysis), *out);
     else writeJson(analysisJson(doc, analysis), *out);
     return 0;
   };
@@ -59,7 +59,7 @@ Action addPlan(CLI::App& app) {
   addAnalysisOptions(app, *flags);
   return [=] {
     const SceneDocument doc = readScene(*scene);
-    writeJson(planJson(doc, planUnloading(doc.scene, resolved(*flags))), *out);
+    writeJson(planJson(planUnloading(doc.scene, resolved(*flags))), *out);
     return 0;
   };
 }
@@ -82,12 +82,12 @@ Action addRun(CLI::App& app) {
     const Scene consistent = applyTranslations(doc.scene, refined.translations);
     const SceneAnalysis analysis = analyzeScene(consistent, options);
     const Plan plan = planUnloading(consistent, options);
-    std::cout << runSummary(doc, refined, consistent, analysis, plan);
+    std::cout << runSummary(doc, refined, analysis, plan);
     if (!out->empty()) {
       nlohmann::json report = {{"refinement", refinementJson(refined)},
                                {"scene", sceneJson(doc, consistent)},
                                {"analysis", analysisJson(doc, analysis)},
-                               {"plan", planJson(doc, plan)}};
+                               {"plan", planJson(plan)}};
       writeJson(report, *out);
     }
     return 0;

@@ -15,10 +15,9 @@
 namespace unpile::cli {
 namespace {
 
-nlohmann::json overlapsJson(const Scene& scene, const std::vector<PairOverlap>& overlaps) {
+nlohmann::json overlapsJson(const std::vector<PairOverlap>& overlaps) {
   nlohmann::json list = nlohmann::json::array();
-  for (const PairOverlap& o : overlaps)
-    list.push_back({{"a", scene.objects[o.a].id}, {"b", scene.objects[o.b].id}, {"depth", o.penetration.depth}});
+  for (const PairOverlap& o : overlaps) list.push_back({{"a", o.a_id}, {"b", o.b_id}, {"depth", o.penetration.depth}});
   return list;
 }
 
@@ -36,7 +35,7 @@ Action addValidate(CLI::App& app) {
                {"objects", doc.scene.objects.size()},
                {"movable", doc.scene.movableCount()},
                {"overlap_tolerance", kOverlapTolerance},
-               {"overlaps", overlapsJson(doc.scene, overlaps)}},
+               {"overlaps", overlapsJson(overlaps)}},
               *out);
     return 0;
   };

@@ -18,7 +18,6 @@ namespace unpile::cli {
 namespace {
 
 using nlohmann::json;
-using namespace unpile::sensing;
 
 // Default station: the thesis' nearest sensor distance (§3.2.3, 0.5 m from the
 // container's front edge) at the container's mid height (§3.2.3, "approximately

@@ -97,6 +97,8 @@ std::vector<Contact> findContacts(const Scene& scene, const ContactOptions& opti
         if (auto c = contactBetween(pa.hull, A.X_WO * pa.X_OP, pb.hull, B.X_WO * pb.X_OP, options)) {
           c->a = a;
           c->b = b;
+          c->a_id = A.id;
+          c->b_id = B.id;
           contacts.push_back(std::move(*c));
         }
   }

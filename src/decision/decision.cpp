@@ -10,23 +10,32 @@ Decision decide(const Scene& scene, const SupportReport& report) {
   for (int i = 0; i < static_cast<int>(scene.objects.size()); ++i) {
     if (scene.objects[i].is_static) continue;
     const bool determined = !std::binary_search(report.undetermined.begin(), report.undetermined.end(), i);
-    d.objects.push_back({i, report.supports[i], static_cast<int>(report.supports[i].size()), determined, {}});
+    ObjectDecision& o = d.objects.emplace_back();
+    o.object = i;
+    o.id = scene.objects[i].id;
+    o.supports = report.supports[i];
+    o.supports_ids = scene.idsOf(report.supports[i]);
+    o.cost = static_cast<int>(report.supports[i].size());
+    o.determined = determined;
   }
-  d.safest = safestOf(d.objects);
+  d.rankSafest();
   return d;
 }
 
-std::vector<int> safestOf(const std::vector<ObjectDecision>& objects) {
+void Decision::rankSafest() {
   auto eligible = [](const ObjectDecision& o) {
     return o.determined && (!o.verified_moved || o.verified_moved->empty());
   };
   int least = INT_MAX;
   for (const ObjectDecision& o : objects)
     if (eligible(o)) least = std::min(least, o.cost);
-  std::vector<int> safest;
+  safest.clear();
+  safest_ids.clear();
   for (const ObjectDecision& o : objects)
-    if (eligible(o) && o.cost == least) safest.push_back(o.object);
-  return safest;
+    if (eligible(o) && o.cost == least) {
+      safest.push_back(o.object);
+      safest_ids.push_back(o.id);
+    }
 }
 
 SceneAnalysis analyzeScene(const Scene& scene, const AnalysisOptions& options) {

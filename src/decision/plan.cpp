@@ -65,7 +65,10 @@ std::string toString(PlanOutcome outcome) {
   return "?";
 }
 
-Plan planUnloading(const Scene& scene, const AnalysisOptions& options) {
+namespace {
+
+// The plan, its steps naming objects by index only.
+Plan planByIndex(const Scene& scene, const AnalysisOptions& options) {
   Plan plan;
   std::vector<char> removed(scene.objects.size(), 0);
   StaticsOptions statics = options.support.statics;  // the model of the last analysis
@@ -173,6 +176,18 @@ Plan planUnloading(const Scene& scene, const AnalysisOptions& options) {
     plan.steps.push_back(step);
   }
   plan.complete = true;
+  return plan;
+}
+
+}  // namespace
+
+Plan planUnloading(const Scene& scene, const AnalysisOptions& options) {
+  Plan plan = planByIndex(scene, options);
+  for (PlanStep& step : plan.steps) {
+    step.id = scene.objects[step.object].id;
+    if (step.hold) step.hold_id = scene.objects[*step.hold].id;
+    step.moved_ids = scene.idsOf(step.moved);
+  }
   return plan;
 }
 

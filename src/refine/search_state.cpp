@@ -8,9 +8,9 @@ namespace {
 
 Aabb shifted(const Aabb& box, const Vec3& t) { return {box.min + t, box.max + t}; }
 
-double sumDepths(const std::vector<PairOverlap>& overlaps) {
+double sumDepths(const std::vector<StateOverlap>& overlaps) {
   double total = 0.0;
-  for (const PairOverlap& o : overlaps) total += o.penetration.depth;
+  for (const StateOverlap& o : overlaps) total += o.penetration.depth;
   return total;
 }
 
@@ -23,7 +23,7 @@ OverlapModel::OverlapModel(const Scene& scene) : scene_(scene) {
 SearchState OverlapModel::initial() const {
   SearchState s;
   s.translations.assign(scene_.objects.size(), Vec3::Zero());
-  s.overlaps = findOverlaps(scene_);
+  for (const PairOverlap& o : findOverlaps(scene_)) s.overlaps.push_back({o.a, o.b, o.penetration});
   s.total_depth = sumDepths(s.overlaps);
   return s;
 }
@@ -33,7 +33,7 @@ SearchState OverlapModel::apply(const SearchState& state, const Action& action) 
   next.translations = state.translations;
   next.translations[action.object] += action.translation;
   const int k = action.object;
-  for (const PairOverlap& o : state.overlaps)
+  for (const StateOverlap& o : state.overlaps)
     if (o.a != k && o.b != k) next.overlaps.push_back(o);
 
   const SceneObject& moved = scene_.objects[k];
@@ -52,14 +52,14 @@ SearchState OverlapModel::apply(const SearchState& state, const Action& action) 
   }
   // Keep the pair order canonical so equal states expand identically.
   std::sort(next.overlaps.begin(), next.overlaps.end(),
-            [](const PairOverlap& x, const PairOverlap& y) { return std::tie(x.a, x.b) < std::tie(y.a, y.b); });
+            [](const StateOverlap& x, const StateOverlap& y) { return std::tie(x.a, x.b) < std::tie(y.a, y.b); });
   next.total_depth = sumDepths(next.overlaps);
   return next;
 }
 
 std::vector<Action> OverlapModel::actions(const SearchState& state) const {
   std::vector<Action> result;
-  for (const PairOverlap& o : state.overlaps) {
+  for (const StateOverlap& o : state.overlaps) {
     const Vec3 mtv = o.penetration.depth * o.penetration.normal;
     if (!scene_.objects[o.a].is_static) result.push_back({o.a, mtv, o.penetration.depth});
     if (!scene_.objects[o.b].is_static) result.push_back({o.b, -mtv, o.penetration.depth});

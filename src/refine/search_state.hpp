@@ -18,9 +18,16 @@ struct Action {
   double cost = 0.0;  // the depth of penetration the action resolves, DOP(a)
 };
 
+// An overlapping pair of a search state: PairOverlap without the ids, which
+// every expanded state would copy.
+struct StateOverlap {
+  int a = 0, b = 0;  // object indices, a < b
+  Penetration penetration;
+};
+
 struct SearchState {
   Translations translations;
-  std::vector<PairOverlap> overlaps;
+  std::vector<StateOverlap> overlaps;
   double total_depth = 0.0;  // h(s) of eq. 4.2
 };
 

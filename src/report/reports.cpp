@@ -3,7 +3,6 @@
 #include <cstdio>
 #include <algorithm>
 #include <map>
-#include <set>
 #include <sstream>
 
 namespace unpile {
@@ -11,15 +10,9 @@ namespace {
 
 nlohmann::json vecJson(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
 
-nlohmann::json idsJson(const Scene& scene, const std::vector<int>& objects) {
-  nlohmann::json ids = nlohmann::json::array();
-  for (int i : objects) ids.push_back(scene.objects[i].id);
-  return ids;
-}
-
-std::string idList(const Scene& scene, const std::vector<int>& objects) {
+std::string idList(const std::vector<std::string>& ids) {
   std::string s;
-  for (int i : objects) s += (s.empty() ? "" : " ") + scene.objects[i].id;
+  for (const std::string& id : ids) s += (s.empty() ? "" : " ") + id;
   return s.empty() ? "-" : s;
 }
 
@@ -30,31 +23,33 @@ std::string format(const char* fmt, auto... args) {
 }
 
 // Which model answered, and what cannot stand as given (tables and summaries).
-std::string standingNotes(const Scene& scene, const SceneAnalysis& a) {
+std::string standingNotes(const SceneAnalysis& a) {
   std::string s;
   if (a.support.side_friction_automatic)
     s += "friction across vertical contacts allowed: the pile cannot stand as given without it\n";
   if (!a.support.equilibrium) {
-    s += "pile cannot be at rest as given: " + idList(scene, a.support.unstable) + "\n";
-    s += "undetermined (not at rest, or touching what is not): " + idList(scene, a.support.undetermined) + "\n";
+    s += "pile cannot be at rest as given: " + idList(a.support.unstable_ids) + "\n";
+    s += "undetermined (not at rest, or touching what is not): " + idList(a.support.undetermined_ids) + "\n";
   }
   return s;
 }
 
 // Why an object's removal answer is not evidence (SupportReport::undetermined).
-std::string undeterminedReason(const Scene& scene, const SceneAnalysis& a, int object) {
+std::string undeterminedReason(const SceneAnalysis& a, int object) {
   const std::vector<int>& unstable = a.support.unstable;
   auto isUnstable = [&](int i) { return std::binary_search(unstable.begin(), unstable.end(), i); };
-  std::set<int> touched;
+  std::map<int, std::string> touched;  // by index: listed in scene order
   bool touches_anything = false;
   for (const Contact& c : a.contacts) {
     touches_anything = touches_anything || c.a == object || c.b == object;
-    if (c.a == object && isUnstable(c.b)) touched.insert(c.b);
-    if (c.b == object && isUnstable(c.a)) touched.insert(c.a);
+    if (c.a == object && isUnstable(c.b)) touched[c.b] = c.b_id;
+    if (c.b == object && isUnstable(c.a)) touched[c.a] = c.a_id;
   }
   if (isUnstable(object))
     return touches_anything ? "cannot stand as given" : "cannot stand as given: touches nothing (floating)";
-  return "touches " + idList(scene, {touched.begin(), touched.end()}) + ", which cannot stand as given";
+  std::vector<std::string> ids;
+  for (const auto& [index, id] : touched) ids.push_back(id);
+  return "touches " + idList(ids) + ", which cannot stand as given";
 }
 
 }  // namespace
@@ -73,13 +68,12 @@ nlohmann::json refinementJson(const RefineResult& r) {
 }
 
 nlohmann::json analysisJson(const SceneDocument& doc, const SceneAnalysis& a) {
-  const Scene& scene = doc.scene;
   nlohmann::json contacts = nlohmann::json::array();
   for (const Contact& c : a.contacts) {
     nlohmann::json points = nlohmann::json::array();
     for (const Vec3& p : c.points) points.push_back(vecJson(toFileFrame(doc, p)));
-    contacts.push_back({{"a", scene.objects[c.a].id},
-                        {"b", scene.objects[c.b].id},
+    contacts.push_back({{"a", c.a_id},
+                        {"b", c.b_id},
                         {"type", toString(c.type)},
                         {"points", points},
                         {"normal", vecJson(toFileFrame(doc, c.normal))},
@@ -87,41 +81,39 @@ nlohmann::json analysisJson(const SceneDocument& doc, const SceneAnalysis& a) {
   }
   nlohmann::json act = nlohmann::json::array();
   for (const Act& r : a.support.act)
-    act.push_back({{"actor", scene.objects[r.actor].id}, {"reactor", scene.objects[r.reactor].id}});
+    act.push_back({{"actor", r.actor_id}, {"reactor", r.reactor_id}});
   nlohmann::json support = nlohmann::json::array();
   for (const SupportRelation& s : a.support.support)
-    support.push_back({{"supporter", scene.objects[s.supporter].id},
-                       {"supported", scene.objects[s.supported].id},
-                       {"direct", s.direct}});
+    support.push_back({{"supporter", s.supporter_id}, {"supported", s.supported_id}, {"direct", s.direct}});
   nlohmann::json objects = nlohmann::json::array();
   for (const ObjectDecision& o : a.decision.objects) {
-    nlohmann::json object = {{"id", scene.objects[o.object].id},
-                             {"supports", idsJson(scene, o.supports)},
+    nlohmann::json object = {{"id", o.id},
+                             {"supports", o.supports_ids},
                              {"cost", o.cost},
                              {"safe", o.safe()},
                              {"determined", o.determined}};
-    if (!o.determined) object["undetermined_because"] = undeterminedReason(scene, a, o.object);
-    if (o.verified_moved) object["verified_moved"] = idsJson(scene, *o.verified_moved);
+    if (!o.determined) object["undetermined_because"] = undeterminedReason(a, o.object);
+    if (o.verified_moved_ids) object["verified_moved"] = *o.verified_moved_ids;
     objects.push_back(object);
   }
   return {{"equilibrium", a.support.equilibrium},
           {"friction_model", a.support.side_friction ? "side_friction" : "thesis"},
           {"friction_model_automatic", a.support.side_friction_automatic},
-          {"unstable", idsJson(scene, a.support.unstable)},
-          {"undetermined", idsJson(scene, a.support.undetermined)},
+          {"unstable", a.support.unstable_ids},
+          {"undetermined", a.support.undetermined_ids},
           {"contacts", contacts},
           {"act", act},
           {"support", support},
           {"objects", objects},
-          {"safest", idsJson(scene, a.decision.safest)}};
+          {"safest", a.decision.safest_ids}};
 }
 
-nlohmann::json planJson(const SceneDocument& doc, const Plan& plan) {
+nlohmann::json planJson(const Plan& plan) {
   nlohmann::json steps = nlohmann::json::array();
   for (const PlanStep& s : plan.steps) {
-    nlohmann::json step = {{"remove", doc.scene.objects[s.object].id}, {"cost", s.cost}};
-    if (s.hold) step["hold"] = doc.scene.objects[*s.hold].id;
-    if (!s.moved.empty()) step["moved"] = idsJson(doc.scene, s.moved);
+    nlohmann::json step = {{"remove", s.id}, {"cost", s.cost}};
+    if (s.hold_id) step["hold"] = *s.hold_id;
+    if (!s.moved_ids.empty()) step["moved"] = s.moved_ids;
     steps.push_back(step);
   }
   nlohmann::json out = {{"steps", steps}, {"complete", plan.complete}, {"outcome", toString(plan.outcome)}};
@@ -129,18 +121,18 @@ nlohmann::json planJson(const SceneDocument& doc, const Plan& plan) {
   return out;
 }
 
-std::string costTable(const SceneDocument& doc, const SceneAnalysis& a) {
-  std::map<int, std::vector<int>> by_cost;
+std::string costTable(const SceneAnalysis& a) {
+  std::map<int, std::vector<std::string>> by_cost;
   for (const ObjectDecision& o : a.decision.objects)
-    if (o.determined) by_cost[o.cost].push_back(o.object);
+    if (o.determined) by_cost[o.cost].push_back(o.id);
   std::ostringstream out;
   out << "cost  objects\n";
-  for (const auto& [cost, objects] : by_cost) out << format("%4d  ", cost) << idList(doc.scene, objects) << "\n";
-  out << standingNotes(doc.scene, a);
+  for (const auto& [cost, ids] : by_cost) out << format("%4d  ", cost) << idList(ids) << "\n";
+  out << standingNotes(a);
   for (const ObjectDecision& o : a.decision.objects)
-    if (o.verified_moved)
-      out << "removal of " << doc.scene.objects[o.object].id << " simulated: "
-          << (o.verified_moved->empty() ? "nothing moved" : "moved " + idList(doc.scene, *o.verified_moved)) << "\n";
+    if (o.verified_moved_ids)
+      out << "removal of " << o.id << " simulated: "
+          << (o.verified_moved_ids->empty() ? "nothing moved" : "moved " + idList(*o.verified_moved_ids)) << "\n";
   return out.str();
 }
 
@@ -154,8 +146,8 @@ std::string refineSummary(const SceneDocument& doc, const RefineResult& r) {
   return s;
 }
 
-std::string runSummary(const SceneDocument& doc, const RefineResult& refined, const Scene& consistent,
-                       const SceneAnalysis& a, const Plan& plan) {
+std::string runSummary(const SceneDocument& doc, const RefineResult& refined, const SceneAnalysis& a,
+                       const Plan& plan) {
   std::string s = refineSummary(doc, refined);
   std::map<ContactType, int> types;
   for (const Contact& c : a.contacts) ++types[c.type];
@@ -163,14 +155,13 @@ std::string runSummary(const SceneDocument& doc, const RefineResult& refined, co
               static_cast<int>(a.contacts.size()), types[ContactType::kFaceFace], types[ContactType::kEdgeFace],
               types[ContactType::kVertexFace], types[ContactType::kEdgeEdge], static_cast<int>(a.support.act.size()),
               static_cast<int>(a.support.support.size()));
-  s += standingNotes(consistent, a);
+  s += standingNotes(a);
   s += "safest to remove first: " +
-       (a.decision.safest.empty() ? std::string("none can be shown safe") : idList(consistent, a.decision.safest)) +
-       "\n";
+       (a.decision.safest_ids.empty() ? std::string("none can be shown safe") : idList(a.decision.safest_ids)) + "\n";
   s += format("unloading plan (%d steps%s):", static_cast<int>(plan.steps.size()), plan.complete ? "" : ", incomplete");
   for (const PlanStep& step : plan.steps) {
-    s += " " + consistent.objects[step.object].id;
-    if (step.hold) s += "(hold " + consistent.objects[*step.hold].id + ")";
+    s += " " + step.id;
+    if (step.hold_id) s += "(hold " + *step.hold_id + ")";
   }
   s += "\n";
   if (!plan.note.empty()) s += plan.note + "\n";

@@ -16,7 +16,7 @@ std::vector<PairOverlap> findOverlaps(const Scene& scene, const std::vector<Vec3
   for (auto [a, b] : overlappingBoxPairs(boxes)) {
     if (scene.objects[a].is_static && scene.objects[b].is_static) continue;
     const Penetration p = penetration(scene.objects[a].shape, poses[a], scene.objects[b].shape, poses[b]);
-    if (p.depth > min_depth) result.push_back({a, b, p});
+    if (p.depth > min_depth) result.push_back({a, b, scene.objects[a].id, scene.objects[b].id, p});
   }
   return result;
 }

@@ -21,4 +21,11 @@ std::vector<int> Scene::movableObjects() const {
   return movable;
 }
 
+std::vector<std::string> Scene::idsOf(const std::vector<int>& indices) const {
+  std::vector<std::string> ids;
+  ids.reserve(indices.size());
+  for (int i : indices) ids.push_back(objects[i].id);
+  return ids;
+}
+
 }  // namespace unpile

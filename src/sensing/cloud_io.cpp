@@ -9,7 +9,7 @@
 #include <sstream>
 #include <stdexcept>
 
-namespace unpile::sensing {
+namespace unpile {
 namespace {
 
 static_assert(std::endian::native == std::endian::little, "binary clouds are written little endian");
@@ -278,4 +278,4 @@ std::vector<LabelledPoint> readCloud(const std::string& path) {
   return decodeCloud(s.str(), cloudFormatFromPath(path));
 }
 
-}  // namespace unpile::sensing
+}  // namespace unpile

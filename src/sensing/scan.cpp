@@ -14,7 +14,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace unpile::sensing {
+namespace unpile {
 namespace {
 
 // Surface points this close to the sensor's side of their own surface are not
@@ -283,4 +283,4 @@ ScanResult scan(const Scene& scene, const ScanOptions& options) {
   return result;
 }
 
-}  // namespace unpile::sensing
+}  // namespace unpile

@@ -5,7 +5,7 @@
 #include <numbers>
 #include <stdexcept>
 
-namespace unpile::sensing {
+namespace unpile {
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
@@ -185,4 +185,4 @@ const std::vector<std::string>& sensorNames() {
   return names;
 }
 
-}  // namespace unpile::sensing
+}  // namespace unpile

@@ -27,6 +27,15 @@ double angleDeg(const Quat& a, const Quat& b) {
   return 2.0 * std::acos(d) * 180.0 / std::numbers::pi;
 }
 
+// The ids beside the indices (core/types.hpp), once the indices are final.
+void nameObjects(const Scene& scene, OracleResult& result) {
+  for (RemovalOutcome& r : result.removals) {
+    r.removed_id = scene.objects[r.removed].id;
+    r.moved_ids = scene.idsOf(r.moved);
+  }
+  result.control_moved_ids = scene.idsOf(result.control_moved);
+}
+
 class Runner {
  public:
   Runner(const Scene& scene, const OracleOptions& o) : scene_(scene), o_(o) {
@@ -141,6 +150,7 @@ OracleResult runOnce(const Scene& scene, const OracleOptions& o) {
     }
     result.removals.push_back(std::move(r));
   }
+  nameObjects(scene, result);
   return result;
 }
 
@@ -218,15 +228,11 @@ OracleResult runOracle(const Scene& scene, const OracleOptions& o) {
       r.max_rotation_deg = std::max(r.max_rotation_deg, r.rotation_deg[i]);
     }
   }
+  nameObjects(scene, result);
   return result;
 }
 
 nlohmann::json oracleJson(const Scene& scene, const OracleResult& result, const OracleOptions& o) {
-  auto ids = [&](const std::vector<int>& list) {
-    nlohmann::json a = nlohmann::json::array();
-    for (int i : list) a.push_back(scene.objects[i].id);
-    return a;
-  };
   nlohmann::json removals = nlohmann::json::array();
   for (const RemovalOutcome& r : result.removals) {
     nlohmann::json displaced = nlohmann::json::array();
@@ -234,8 +240,8 @@ nlohmann::json oracleJson(const Scene& scene, const OracleResult& result, const 
       if (r.translation[i] > 0.5 * o.translation_threshold || r.rotation_deg[i] > 0.5 * o.rotation_threshold_deg)
         displaced.push_back(
             {{"id", scene.objects[i].id}, {"translation", r.translation[i]}, {"rotation_deg", r.rotation_deg[i]}});
-    removals.push_back({{"removed", scene.objects[r.removed].id},
-                        {"moved", ids(r.moved)},
+    removals.push_back({{"removed", r.removed_id},
+                        {"moved", r.moved_ids},
                         {"max_translation", r.max_translation},
                         {"max_rotation_deg", r.max_rotation_deg},
                         {"simulated_time", r.simulated_time},
@@ -243,7 +249,7 @@ nlohmann::json oracleJson(const Scene& scene, const OracleResult& result, const 
   }
   return {{"removals", removals},
           {"control",
-           {{"moved", ids(result.control_moved)},
+           {{"moved", result.control_moved_ids},
             {"max_translation", result.control_max_translation},
             {"max_rotation_deg", result.control_max_rotation_deg}}},
           {"oracle",
@@ -310,6 +316,7 @@ OracleResult oracleFromJson(const Scene& scene, const nlohmann::json& report, co
     result.control_moved = indices(control.at("moved"));
     result.control_max_translation = control.at("max_translation").get<double>();
     result.control_max_rotation_deg = control.at("max_rotation_deg").get<double>();
+    nameObjects(scene, result);
     return result;
   } catch (const nlohmann::json::exception& e) {
     throw std::invalid_argument(std::string("not an oracle report: ") + e.what());

@@ -19,8 +19,11 @@ std::vector<int> verifyRemovals(const Scene& scene, SceneAnalysis& analysis, con
   oracle.removals.clear();
   for (const ObjectDecision* o : candidates) oracle.removals.push_back(o->object);
   const OracleResult result = runOracle(scene, oracle);
-  for (size_t k = 0; k < candidates.size(); ++k) candidates[k]->verified_moved = result.removals[k].moved;
-  analysis.decision.safest = safestOf(analysis.decision.objects);
+  for (size_t k = 0; k < candidates.size(); ++k) {
+    candidates[k]->verified_moved = result.removals[k].moved;
+    candidates[k]->verified_moved_ids = result.removals[k].moved_ids;
+  }
+  analysis.decision.rankSafest();
   return oracle.removals;
 }
 

@@ -60,8 +60,8 @@ std::vector<Act> actRelations(const std::vector<Contact>& contacts, const Static
   for (const Contact& c : contacts) {
     if (isVertical(c.normal, options)) continue;
     // The normal points from b to a: if it points up, a lies on the upper side.
-    if (c.normal.dot(kUp) > 0.0) acts.push_back({c.a, c.b});
-    else acts.push_back({c.b, c.a});
+    if (c.normal.dot(kUp) > 0.0) acts.push_back({c.a, c.b, c.a_id, c.b_id});
+    else acts.push_back({c.b, c.a, c.b_id, c.a_id});
   }
   return acts;
 }

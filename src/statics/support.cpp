@@ -190,11 +190,15 @@ SupportReport analyzeSupport(const Scene& scene, const std::vector<Contact>& con
   for (int z : candidates) {
     report.supports[z] = falls[z];
     for (int x : falls[z])
-      report.support.push_back({z, x, std::binary_search(direct[z].begin(), direct[z].end(), x)});
+      report.support.push_back({z, x, scene.objects[z].id, scene.objects[x].id,
+                                std::binary_search(direct[z].begin(), direct[z].end(), x)});
   }
   std::sort(report.support.begin(), report.support.end(), [](const SupportRelation& a, const SupportRelation& b) {
     return std::tie(a.supporter, a.supported) < std::tie(b.supporter, b.supported);
   });
+  report.unstable_ids = scene.idsOf(report.unstable);
+  report.undetermined_ids = scene.idsOf(report.undetermined);
+  for (const std::vector<int>& supported : report.supports) report.supports_ids.push_back(scene.idsOf(supported));
   report.lps = solver->lpCounts();
   return report;
 }

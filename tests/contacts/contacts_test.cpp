@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include "../common/ids.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -454,6 +456,18 @@ TEST(Contacts, CylinderInGrooveTouchesBothFlush) {
   }
   EXPECT_TRUE(between(doc, all, "C1", "C2").empty());
   EXPECT_TRUE(between(doc, all, "C3", "floor").empty());
+}
+
+// Contacts name both objects by id, on every analysis scene.
+TEST(Contacts, NameTheirObjectsById) {
+  size_t checked = 0;
+  for (const SceneDocument& doc : test::analysisScenes())
+    for (const Contact& c : findContacts(doc.scene)) {
+      test::expectId(doc.scene, c.a, c.a_id);
+      test::expectId(doc.scene, c.b, c.b_id);
+      ++checked;
+    }
+  EXPECT_GT(checked, 20u);
 }
 
 }  // namespace

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include "../common/ids.hpp"
+
 #include <algorithm>
 #include <map>
 #include <string>
@@ -100,6 +102,26 @@ TEST(Decision, AnalysisOptionsSelectTheSupportAnalysis) {
   local.support.analysis = SupportAnalysis::kLocal;
   EXPECT_EQ(costs(doc.scene, analyzeScene(doc.scene).decision).at("D"), 2);
   EXPECT_EQ(costs(doc.scene, analyzeScene(doc.scene, local).decision).at("D"), 0);
+}
+
+// Each object's decision and the safest list name their objects by id.
+TEST(Decision, NamesItsObjectsById) {
+  size_t objects = 0, supports = 0, safest = 0;
+  for (const SceneDocument& doc : test::analysisScenes()) {
+    const Decision d = analyzeScene(doc.scene).decision;
+    for (const ObjectDecision& o : d.objects) {
+      test::expectId(doc.scene, o.object, o.id);
+      test::expectIds(doc.scene, o.supports, o.supports_ids);
+      EXPECT_FALSE(o.verified_moved_ids) << "nothing was simulated";
+      supports += o.supports.size();
+    }
+    objects += d.objects.size();
+    test::expectIds(doc.scene, d.safest, d.safest_ids);
+    safest += d.safest.size();
+  }
+  EXPECT_GT(objects, 20u);
+  EXPECT_GT(supports, 10u);
+  EXPECT_GT(safest, 5u);
 }
 
 }  // namespace

@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include "../common/ids.hpp"
+
 #include <algorithm>
 #include <filesystem>
 #include <set>
@@ -258,6 +260,24 @@ TEST(Plan, EmptySceneIsComplete) {
   const Plan plan = planUnloading(doc.scene);
   EXPECT_TRUE(plan.complete);
   EXPECT_TRUE(plan.steps.empty());
+}
+
+// Steps name their objects by id: the one removed, the one held, those expected to move.
+TEST(Plan, StepsNameTheirObjectsById) {
+  size_t steps = 0, holds = 0;
+  for (const SceneDocument& doc : test::analysisScenes())
+    for (const PlanStep& step : planUnloading(doc.scene).steps) {
+      test::expectId(doc.scene, step.object, step.id);
+      ASSERT_EQ(step.hold.has_value(), step.hold_id.has_value());
+      if (step.hold) {
+        test::expectId(doc.scene, *step.hold, *step.hold_id);
+        ++holds;
+      }
+      test::expectIds(doc.scene, step.moved, step.moved_ids);
+      ++steps;
+    }
+  EXPECT_GT(steps, 20u);
+  EXPECT_GT(holds, 0u);
 }
 
 }  // namespace

@@ -6,7 +6,7 @@
 
 #include <stdexcept>
 
-namespace unpile::sensing {
+namespace unpile {
 namespace {
 
 std::vector<LabelledPoint> samplePoints() {
@@ -71,4 +71,4 @@ TEST(CloudIo, ReadsForeignLayouts) {
 }
 
 }  // namespace
-}  // namespace unpile::sensing
+}  // namespace unpile

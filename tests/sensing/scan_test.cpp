@@ -10,7 +10,7 @@
 #include <cmath>
 #include <numbers>
 
-namespace unpile::sensing {
+namespace unpile {
 namespace {
 
 using nlohmann::json;
@@ -341,4 +341,4 @@ TEST(Scan, SameSeedSameScanWhateverTheThreads) {
 }
 
 }  // namespace
-}  // namespace unpile::sensing
+}  // namespace unpile

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include "../common/ids.hpp"
 #include "../common/test_scenes.hpp"
 
 #include <string>
@@ -160,6 +161,28 @@ TEST(Oracle, ReportReadsBack) {
   other.translation_threshold = 0.05;
   EXPECT_THROW(oracleFromJson(s, oracleJson(s, r, OracleOptions{}), other), std::invalid_argument);
   EXPECT_THROW(oracleFromJson(s, nlohmann::json::object(), OracleOptions{}), std::invalid_argument);
+}
+
+// Removals and the control run name their objects by id: one run, the majority
+// of three, and a report read back.
+TEST(Oracle, NamesItsObjectsById) {
+  Scene s = stack();
+  s.objects.push_back(box("F", {0.3, 0.3, 0.3}, {1.5, 0, 1.0}));  // in the air: it moves in the control run
+  OracleOptions three;
+  three.runs = 3;
+  const OracleResult one = runOracle(s);
+  for (const OracleResult& r : {one, runOracle(s, three), oracleFromJson(s, oracleJson(s, one, {}), {})}) {
+    ASSERT_EQ(r.removals.size(), 4u);
+    size_t moved = 0;
+    for (const RemovalOutcome& o : r.removals) {
+      test::expectId(s, o.removed, o.removed_id);
+      test::expectIds(s, o.moved, o.moved_ids);
+      moved += o.moved.size();
+    }
+    EXPECT_EQ(moved, 3u);  // A: B and C; B: C
+    test::expectIds(s, r.control_moved, r.control_moved_ids);
+    EXPECT_EQ(r.control_moved_ids, Ids{"F"});
+  }
 }
 
 }  // namespace

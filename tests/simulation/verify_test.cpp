@@ -6,6 +6,7 @@
 
 #include "../common/test_scenes.hpp"
 
+#include <string>
 #include <vector>
 
 namespace unpile {
@@ -36,9 +37,13 @@ TEST(Verify, SimulatesTheBestCandidatesAndRecordsWhatMoved) {
   EXPECT_EQ(simulated, (std::vector<int>{3, 2}));
   EXPECT_EQ(decisionOf(a, 3).verified_moved, std::vector<int>{});
   EXPECT_EQ(decisionOf(a, 2).verified_moved, std::vector<int>{3});
+  EXPECT_EQ(decisionOf(a, 2).verified_moved_ids, std::vector<std::string>{"C"});
+  EXPECT_EQ(decisionOf(a, 3).verified_moved_ids, std::vector<std::string>{});
   EXPECT_FALSE(decisionOf(a, 1).verified_moved.has_value());
+  EXPECT_FALSE(decisionOf(a, 1).verified_moved_ids.has_value());
   EXPECT_TRUE(decisionOf(a, 3).safe());
   EXPECT_EQ(a.decision.safest, std::vector<int>{3});
+  EXPECT_EQ(a.decision.safest_ids, std::vector<std::string>{"C"});
 }
 
 // Where the static answer is wrong (here made so by hand: B said to support
@@ -51,11 +56,13 @@ TEST(Verify, AMovingRemovalIsNotSafe) {
       o.supports.clear();
       o.cost = 0;
     }
-  a.decision.safest = safestOf(a.decision.objects);
+  a.decision.rankSafest();
   ASSERT_EQ(a.decision.safest, (std::vector<int>{2, 3}));
+  ASSERT_EQ(a.decision.safest_ids, (std::vector<std::string>{"B", "C"}));
   verifyRemovals(s, a, {3, {}});
   EXPECT_FALSE(decisionOf(a, 2).safe());
   EXPECT_EQ(a.decision.safest, std::vector<int>{3});
+  EXPECT_EQ(a.decision.safest_ids, std::vector<std::string>{"C"});
 }
 
 }  // namespace

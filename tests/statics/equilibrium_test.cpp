@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "../common/ids.hpp"
 #include "../common/test_scenes.hpp"
 
 #include <algorithm>
@@ -297,6 +298,18 @@ TEST(Equilibrium, ContactsOfListsBothEnds) {
   EXPECT_EQ(solver.contactsOf()[idx(doc, "A")].size(), 2u);
   EXPECT_EQ(solver.contactsOf()[idx(doc, "B")].size(), 2u);
   EXPECT_EQ(solver.contactsOf()[idx(doc, "C")].size(), 1u);
+}
+
+// ACT names actor and reactor by id, on every analysis scene.
+TEST(Act, NamesItsObjectsById) {
+  size_t checked = 0;
+  for (const SceneDocument& doc : test::analysisScenes())
+    for (const Act& a : actRelations(findContacts(doc.scene))) {
+      test::expectId(doc.scene, a.actor, a.actor_id);
+      test::expectId(doc.scene, a.reactor, a.reactor_id);
+      ++checked;
+    }
+  EXPECT_GT(checked, 20u);
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include "../common/ids.hpp"
 #include "../common/test_scenes.hpp"
 
 #include <algorithm>
@@ -589,6 +590,36 @@ TEST(Support, DoubleLeverCosts) {
   EXPECT_EQ(a.supports("w1"), (Ids{"plank", "w2"}));
   EXPECT_EQ(a.supports("w2"), (Ids{"plank", "w1"}));
   EXPECT_EQ(a.supports("plank"), (Ids{"w1", "w2"}));
+}
+
+// Relations and every object list of the report carry the objects' ids, in both
+// analyses; the staircase (cannot stand) fills the unstable and undetermined lists.
+TEST(Support, ReportNamesItsObjectsById) {
+  size_t relations = 0, supported = 0, unstable = 0, undetermined = 0;
+  for (const SceneDocument& doc : test::analysisScenes())
+    for (SupportAnalysis mode : {SupportAnalysis::kCascade, SupportAnalysis::kLocal}) {
+      SupportOptions options;
+      options.analysis = mode;
+      const SupportReport r = analyzeSupport(doc.scene, findContacts(doc.scene), options);
+      for (const SupportRelation& s : r.support) {
+        test::expectId(doc.scene, s.supporter, s.supporter_id);
+        test::expectId(doc.scene, s.supported, s.supported_id);
+      }
+      relations += r.support.size();
+      ASSERT_EQ(r.supports_ids.size(), r.supports.size());
+      for (size_t i = 0; i < r.supports.size(); ++i) {
+        test::expectIds(doc.scene, r.supports[i], r.supports_ids[i]);
+        supported += r.supports[i].size();
+      }
+      test::expectIds(doc.scene, r.unstable, r.unstable_ids);
+      test::expectIds(doc.scene, r.undetermined, r.undetermined_ids);
+      unstable += r.unstable.size();
+      undetermined += r.undetermined.size();
+    }
+  EXPECT_GT(relations, 20u);
+  EXPECT_EQ(supported, relations);
+  EXPECT_GT(unstable, 0u);
+  EXPECT_GT(undetermined, 0u);
 }
 
 }  // namespace

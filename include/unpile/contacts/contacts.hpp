@@ -26,6 +26,7 @@ struct ContactOptions {
 
 struct Contact {
   int a = 0, b = 0;  // object indices: a < b, except that a static object is always b
+  std::string a_id, b_id;
   ContactType type = ContactType::kFaceFace;
   Vec3 normal = Vec3::UnitZ();  // unit normal of the separating plane, from b towards a
   Vec3List points;              // region vertices in the plane: polygon (CCW about normal), segment or point
@@ -37,7 +38,7 @@ struct Contact {
 std::vector<Contact> findContacts(const Scene& scene, const ContactOptions& options = {});
 
 // The contact between two posed convex hulls, if they touch within tolerance;
-// `a`/`b` are left 0 for the caller to fill.
+// `a`/`b` and their ids are left unset for the caller to fill.
 std::optional<Contact> contactBetween(const ConvexPolyhedron& A, const Isometry3& X_WA, const ConvexPolyhedron& B,
                                       const Isometry3& X_WB, const ContactOptions& options = {});
 

@@ -12,13 +12,16 @@ namespace unpile {
 
 struct ObjectDecision {
   int object = 0;
+  std::string id;
   std::vector<int> supports;
+  std::vector<std::string> supports_ids;
   int cost = 0;
   // False when the pile cannot stand as given and this object is one that cannot,
   // or touches one (SupportReport::undetermined): its cost is not evidence.
   bool determined = true;
   // When the removal was also simulated (verifyRemovals): the objects that moved.
   std::optional<std::vector<int>> verified_moved;
+  std::optional<std::vector<std::string>> verified_moved_ids;
   bool safe() const {  // shown to move nothing when removed (and, when simulated, nothing moved)
     return determined && cost == 0 && (!verified_moved || verified_moved->empty());
   }
@@ -27,13 +30,13 @@ struct ObjectDecision {
 struct Decision {
   std::vector<ObjectDecision> objects;  // movable objects in scene order
   std::vector<int> safest;              // determined objects of least cost; empty when none is determined
+  std::vector<std::string> safest_ids;
+  // Sets `safest` and its ids from `objects`: the determined objects of least
+  // cost, leaving out those whose simulated removal moved something.
+  void rankSafest();
 };
 
 Decision decide(const Scene& scene, const SupportReport& report);
-
-// The determined objects of least cost, leaving out those whose simulated
-// removal moved something (Decision::safest).
-std::vector<int> safestOf(const std::vector<ObjectDecision>& objects);
 
 struct AnalysisOptions {
   ContactOptions contacts;
@@ -50,9 +53,12 @@ SceneAnalysis analyzeScene(const Scene& scene, const AnalysisOptions& options = 
 
 struct PlanStep {
   int object = 0;                 // index in the original scene
+  std::string id;
   int cost = 0;                   // objects it supports (without a second arm)
   std::optional<int> hold;        // a second arm holds this one in place during the step
+  std::optional<std::string> hold_id;
   std::vector<int> moved;         // objects expected to move (the last step of a plan that stops)
+  std::vector<std::string> moved_ids;
 };
 
 enum class PlanOutcome {

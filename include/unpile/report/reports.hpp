@@ -12,12 +12,12 @@ namespace unpile {
 
 nlohmann::json refinementJson(const RefineResult& result);
 nlohmann::json analysisJson(const SceneDocument& doc, const SceneAnalysis& analysis);
-nlohmann::json planJson(const SceneDocument& doc, const Plan& plan);
+nlohmann::json planJson(const Plan& plan);
 
 // The movable objects grouped by removal cost, cheapest first (thesis Table 5.5).
-std::string costTable(const SceneDocument& doc, const SceneAnalysis& analysis);
+std::string costTable(const SceneAnalysis& analysis);
 std::string refineSummary(const SceneDocument& doc, const RefineResult& result);
-std::string runSummary(const SceneDocument& doc, const RefineResult& refined, const Scene& consistent,
-                       const SceneAnalysis& analysis, const Plan& plan);
+std::string runSummary(const SceneDocument& doc, const RefineResult& refined, const SceneAnalysis& analysis,
+                       const Plan& plan);
 
 }  // namespace unpile

@@ -3,6 +3,7 @@
 #include <unpile/geometry/sat.hpp>
 #include <unpile/scene/scene.hpp>
 
+#include <string>
 #include <vector>
 
 namespace unpile {
@@ -12,6 +13,7 @@ inline constexpr double kOverlapTolerance = 1e-7;
 
 struct PairOverlap {
   int a = 0, b = 0;         // object indices, a < b
+  std::string a_id, b_id;
   Penetration penetration;  // translating a by depth * normal separates the pair
 };
 

@@ -32,6 +32,7 @@ struct Scene {
   std::optional<int> find(const std::string& id) const;
   int movableCount() const;
   std::vector<int> movableObjects() const;  // indices of the movable objects, in scene order
+  std::vector<std::string> idsOf(const std::vector<int>& indices) const;  // the objects' ids, in the same order
 };
 
 }  // namespace unpile

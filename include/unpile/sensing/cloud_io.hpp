@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-namespace unpile::sensing {
+namespace unpile {
 
 struct LabelledPoint {
   float x = 0, y = 0, z = 0;
@@ -38,4 +38,4 @@ std::string encodeCloud(const std::vector<LabelledPoint>& points, CloudFormat fo
 std::vector<LabelledPoint> decodeCloud(const std::string& bytes, CloudFormat format);
 std::vector<LabelledPoint> readCloud(const std::string& path);
 
-}  // namespace unpile::sensing
+}  // namespace unpile

@@ -19,7 +19,7 @@
 #include <cstdint>
 #include <vector>
 
-namespace unpile::sensing {
+namespace unpile {
 
 struct ScanOptions {
   SensorModel sensor;
@@ -68,4 +68,4 @@ Isometry3 lookAtPose(const Vec3& position, const Vec3& target);
 
 ScanResult scan(const Scene& scene, const ScanOptions& options);
 
-}  // namespace unpile::sensing
+}  // namespace unpile

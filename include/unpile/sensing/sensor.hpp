@@ -26,7 +26,7 @@
 #include <string>
 #include <vector>
 
-namespace unpile::sensing {
+namespace unpile {
 
 enum class Projection { pinhole, tilting };
 
@@ -62,4 +62,4 @@ struct SensorModel {
 SensorModel sensorModel(const std::string& name);
 const std::vector<std::string>& sensorNames();
 
-}  // namespace unpile::sensing
+}  // namespace unpile

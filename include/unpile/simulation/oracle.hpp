@@ -24,6 +24,7 @@
 #include <nlohmann/json.hpp>
 
 #include <functional>
+#include <string>
 #include <vector>
 
 namespace unpile {
@@ -53,7 +54,9 @@ struct OracleOptions {
 
 struct RemovalOutcome {
   int removed = 0;                // object index
+  std::string removed_id;
   std::vector<int> moved;         // object indices, scene order
+  std::vector<std::string> moved_ids;
   double max_translation = 0.0;   // m, largest deviation from the control run of any object
   double max_rotation_deg = 0.0;  // deg
   double simulated_time = 0.0;    // s, until the run stopped
@@ -69,6 +72,7 @@ struct OracleResult {
   // The control run against the poses it started from: objects that strayed
   // beyond the thresholds by the end (a pile that was not at rest).
   std::vector<int> control_moved;
+  std::vector<std::string> control_moved_ids;
   double control_max_translation = 0.0;
   double control_max_rotation_deg = 0.0;
   std::vector<Isometry3> control_final_poses;

@@ -16,6 +16,7 @@
 #include <atomic>
 #include <memory>
 #include <optional>
+#include <string>
 #include <vector>
 
 namespace unpile {
@@ -45,6 +46,7 @@ struct StaticsOptions {
 // object on the upper side acts on the one below.
 struct Act {
   int actor = 0, reactor = 0;
+  std::string actor_id, reactor_id;
 };
 std::vector<Act> actRelations(const std::vector<Contact>& contacts, const StaticsOptions& options = {});
 

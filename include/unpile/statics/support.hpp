@@ -4,6 +4,7 @@
 #include <unpile/statics/equilibrium.hpp>
 
 #include <functional>
+#include <string>
 #include <vector>
 
 namespace unpile {
@@ -32,22 +33,26 @@ struct SupportOptions {
 
 struct SupportRelation {
   int supporter = 0, supported = 0;
+  std::string supporter_id, supported_id;
   bool direct = false;  // the two touch, and the supported object fails without the supporter alone
 };
 
 struct SupportReport {
   bool equilibrium = true;   // the scene as given can be at rest jointly
   std::vector<int> unstable; // when not: the objects that cannot
+  std::vector<std::string> unstable_ids;
   // Objects whose removal answers cannot be trusted: the unstable ones and every
   // movable object touching one (it may be pushed or dragged when they move).
   // The other answers assume the unstable objects have fallen away.
   std::vector<int> undetermined;
+  std::vector<std::string> undetermined_ids;
   bool side_friction = false;            // the model that answered allowed friction across vertical contacts
   bool side_friction_automatic = false;  // ... because the pile could not stand without it
   LpCounts lps;
   std::vector<Act> act;
   std::vector<SupportRelation> support;          // sorted by (supporter, supported)
   std::vector<std::vector<int>> supports;        // per object: movable objects that lose rest without it
+  std::vector<std::vector<std::string>> supports_ids;
 };
 
 SupportReport analyzeSupport(const Scene& scene, const std::vector<Contact>& contacts,
