@@ -24,7 +24,8 @@ TEST(Overlaps, PairsNameTheirObjectsById) {
   EXPECT_EQ(overlaps[0].a_id + "-" + overlaps[0].b_id, "floor-low");
   EXPECT_EQ(overlaps[1].a_id + "-" + overlaps[1].b_id, "low-high");
   // With "low" lifted out of the floor (into "high"), one pair is left.
-  const std::vector<PairOverlap> lifted = findOverlaps(scene, {Vec3::Zero(), Vec3(0, 0, 0.01), Vec3::Zero(), Vec3::Zero()});
+  const std::vector<PairOverlap> lifted =
+      findOverlaps(scene, {Vec3::Zero(), Vec3(0, 0, 0.01), Vec3::Zero(), Vec3::Zero()});
   ASSERT_EQ(lifted.size(), 1u);
   test::expectId(scene, lifted[0].a, lifted[0].a_id);
   EXPECT_EQ(lifted[0].a_id + "-" + lifted[0].b_id, "low-high");
