@@ -24,8 +24,8 @@ int main(int argc, char** argv) {
 
     const unpile::SceneAnalysis analysis = unpile::analyzeScene(scene);
     for (const unpile::ObjectDecision& o : analysis.decision.objects)
-      std::cout << scene.objects[o.object].id << ": supports " << o.cost << (o.safe() ? ", safe\n" : "\n");
-    std::cout << "take first: " << scene.objects[analysis.decision.safest.front()].id << "\n";
+      std::cout << o.id << ": supports " << o.cost << (o.safe() ? ", safe\n" : "\n");
+    std::cout << "take first: " << analysis.decision.safest_ids.front() << "\n";
   } catch (const unpile::InputError& e) {
     std::cerr << e.what() << "\n";
     return 2;

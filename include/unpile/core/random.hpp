@@ -24,9 +24,9 @@ class Random {
  public:
   explicit Random(std::uint64_t seed) : engine_(seed) {}
 
-  // Stream `k` of `seed`: independent of the other streams, so that work split
-  // into items (the rows of a scan) draws the same numbers in any order and on
-  // any number of threads.
+  // Stream `k` of `seed`, its engine seeded apart from the other streams' by
+  // SplitMix64, so that work split into items (the rows of a scan) draws the
+  // same numbers in any order and on any number of threads.
   static Random stream(std::uint64_t seed, std::uint64_t k) { return Random(splitmix64(splitmix64(seed) ^ k)); }
 
   // The raw 64-bit engine output.
