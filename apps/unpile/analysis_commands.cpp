@@ -45,7 +45,7 @@ Action addAnalyze(CLI::App& app) {
       v.oracle.threads = options.support.threads;
       verifyRemovals(doc.scene, analysis, v);
     }
-    if (*format == "table") writeText(costTable(doc, analysis), *out);
+    if (*format == "table") writeText(costTable(analysis), *out);
     else writeJson(analysisJson(doc, analysis), *out);
     return 0;
   };
@@ -64,8 +64,8 @@ Action addPlan(CLI::App& app) {
   return [=] {
     const SceneDocument doc = loadScene(*scene);
     const Plan plan = planUnloading(doc.scene, resolved(*flags));
-    if (*format == "table") writeText(planTable(doc, plan), *out);
-    else writeJson(planJson(doc, plan), *out);
+    if (*format == "table") writeText(planTable(plan), *out);
+    else writeJson(planJson(plan), *out);
     return 0;
   };
 }
@@ -88,12 +88,12 @@ Action addRun(CLI::App& app) {
     const Scene consistent = applyTranslations(doc.scene, refined.translations);
     const SceneAnalysis analysis = analyzeScene(consistent, options);
     const Plan plan = planUnloading(consistent, options);
-    std::cout << runSummary(doc, refined, consistent, analysis, plan);
+    std::cout << runSummary(doc, refined, analysis, plan);
     if (!out->empty()) {
       nlohmann::json report = {{"refinement", refinementJson(refined)},
                                {"scene", sceneJson(doc, consistent)},
                                {"analysis", analysisJson(doc, analysis)},
-                               {"plan", planJson(doc, plan)}};
+                               {"plan", planJson(plan)}};
       writeJson(report, *out);
     }
     return 0;

@@ -178,7 +178,7 @@ void bindAnalysisResult(py::module_& m) {
       })
       .def("to_json", [](const AnalysisResult& a) { return toPython(analysisJson(*a.doc, a.analysis)); },
            "The report `unpile analyze` writes, as a dict.")
-      .def("table", [](const AnalysisResult& a) { return costTable(*a.doc, a.analysis); },
+      .def("table", [](const AnalysisResult& a) { return costTable(a.analysis); },
            "The objects grouped by cost (unpile analyze --format table).")
       .def("__repr__", [](const AnalysisResult& a) {
         std::string safest;
@@ -211,7 +211,7 @@ void bindPlanResult(py::module_& m) {
                              "complete, no_safe_removal or cannot_stand")
       .def_property_readonly("note", [](const PlanResult& p) { return p.plan.note; })
       .def("__len__", [](const PlanResult& p) { return p.plan.steps.size(); })
-      .def("to_json", [](const PlanResult& p) { return toPython(planJson(*p.doc, p.plan)); },
+      .def("to_json", [](const PlanResult& p) { return toPython(planJson(p.plan)); },
            "The report `unpile plan` writes, as a dict.");
 }
 

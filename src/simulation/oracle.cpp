@@ -1,15 +1,15 @@
 #include <unpile/simulation/oracle.hpp>
-#include <unpile/simulation/random.hpp>
+
+#include <unpile/core/random.hpp>
+
+#include "core/parallel.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
-#include <exception>
 #include <memory>
 #include <mutex>
 #include <numbers>
 #include <stdexcept>
-#include <thread>
 
 namespace unpile {
 namespace {
@@ -25,6 +25,15 @@ struct Trace {
 double angleDeg(const Quat& a, const Quat& b) {
   const double d = std::min(1.0, std::abs(a.dot(b)));
   return 2.0 * std::acos(d) * 180.0 / std::numbers::pi;
+}
+
+// The ids beside the indices (core/types.hpp), once the indices are final.
+void nameObjects(const Scene& scene, OracleResult& result) {
+  for (RemovalOutcome& r : result.removals) {
+    r.removed_id = scene.objects[r.removed].id;
+    r.moved_ids = scene.idsOf(r.moved);
+  }
+  result.control_moved_ids = scene.idsOf(result.control_moved);
 }
 
 class Runner {
@@ -93,33 +102,17 @@ OracleResult runOnce(const Scene& scene, const OracleOptions& o) {
   }
 
   std::vector<Trace> traces(tasks.size());
-  std::atomic<size_t> next{0};
   std::mutex progress_mutex;
   int done = 0;
-  std::exception_ptr failure;
-  auto worker = [&] {
-    try {
-      std::unique_ptr<PhysicsWorld> world;
-      for (size_t k = next++; k < tasks.size(); k = next++) {
-        if (!world || !o.reuse_world) world = std::make_unique<PhysicsWorld>(scene, runner.materials_, o.physics);
-        traces[k] = runner.run(*world, tasks[k]);
-        std::lock_guard<std::mutex> lock(progress_mutex);
-        ++done;
-        if (o.progress) o.progress(done, static_cast<int>(tasks.size()));
-      }
-    } catch (...) {
-      std::lock_guard<std::mutex> lock(progress_mutex);
-      if (!failure) failure = std::current_exception();
-      next = tasks.size();
-    }
-  };
-  int threads = o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  threads = std::max(1, std::min<int>(threads, static_cast<int>(tasks.size())));
-  std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
-  worker();
-  for (std::thread& t : pool) t.join();
-  if (failure) std::rethrow_exception(failure);
+  auto newWorld = [&] { return std::make_unique<PhysicsWorld>(scene, runner.materials_, o.physics); };
+  parallelFor(static_cast<int>(tasks.size()), o.threads, newWorld,
+              [&](std::unique_ptr<PhysicsWorld>& world, int k) {
+                if (!o.reuse_world) world = newWorld();
+                traces[k] = runner.run(*world, tasks[k]);
+                std::lock_guard<std::mutex> lock(progress_mutex);
+                ++done;
+                if (o.progress) o.progress(done, static_cast<int>(tasks.size()));
+              });
 
   OracleResult result;
   const Trace& control = traces[0];
@@ -157,6 +150,7 @@ OracleResult runOnce(const Scene& scene, const OracleOptions& o) {
     }
     result.removals.push_back(std::move(r));
   }
+  nameObjects(scene, result);
   return result;
 }
 
@@ -239,15 +233,11 @@ OracleResult runOracle(const Scene& scene, const OracleOptions& o) {
       r.max_rotation_deg = std::max(r.max_rotation_deg, r.rotation_deg[i]);
     }
   }
+  nameObjects(scene, result);
   return result;
 }
 
 nlohmann::json oracleJson(const Scene& scene, const OracleResult& result, const OracleOptions& o) {
-  auto ids = [&](const std::vector<int>& list) {
-    nlohmann::json a = nlohmann::json::array();
-    for (int i : list) a.push_back(scene.objects[i].id);
-    return a;
-  };
   nlohmann::json removals = nlohmann::json::array();
   for (const RemovalOutcome& r : result.removals) {
     nlohmann::json displaced = nlohmann::json::array();
@@ -255,8 +245,8 @@ nlohmann::json oracleJson(const Scene& scene, const OracleResult& result, const 
       if (r.translation[i] > 0.5 * o.translation_threshold || r.rotation_deg[i] > 0.5 * o.rotation_threshold_deg)
         displaced.push_back(
             {{"id", scene.objects[i].id}, {"translation", r.translation[i]}, {"rotation_deg", r.rotation_deg[i]}});
-    removals.push_back({{"removed", scene.objects[r.removed].id},
-                        {"moved", ids(r.moved)},
+    removals.push_back({{"removed", r.removed_id},
+                        {"moved", r.moved_ids},
                         {"max_translation", r.max_translation},
                         {"max_rotation_deg", r.max_rotation_deg},
                         {"simulated_time", r.simulated_time},
@@ -264,7 +254,7 @@ nlohmann::json oracleJson(const Scene& scene, const OracleResult& result, const 
   }
   return {{"removals", removals},
           {"control",
-           {{"moved", ids(result.control_moved)},
+           {{"moved", result.control_moved_ids},
             {"max_translation", result.control_max_translation},
             {"max_rotation_deg", result.control_max_rotation_deg}}},
           {"oracle",
@@ -331,6 +321,7 @@ OracleResult oracleFromJson(const Scene& scene, const nlohmann::json& report, co
     result.control_moved = indices(control.at("moved"));
     result.control_max_translation = control.at("max_translation").get<double>();
     result.control_max_rotation_deg = control.at("max_rotation_deg").get<double>();
+    nameObjects(scene, result);
     return result;
   } catch (const nlohmann::json::exception& e) {
     throw std::invalid_argument(std::string("not an oracle report: ") + e.what());
