@@ -15,8 +15,6 @@ namespace py = pybind11;
 namespace unpile::python {
 namespace {
 
-using namespace unpile::sensing;
-
 struct ScanReport {
   py::array_t<double> points;       // N x 3, m
   py::array_t<std::int32_t> labels;  // N, index into label_ids
