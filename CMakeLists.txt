@@ -89,16 +89,16 @@ unpile_module(decision
   SOURCES src/decision/decision.cpp src/decision/plan.cpp
   PUBLIC unpile::statics)
 
-# JSON reports and text summaries of refinement, analysis and plans (CLI and Python share them).
-unpile_module(report
-  SOURCES src/report/reports.cpp
-  PUBLIC unpile::decision unpile::io unpile::refine)
-
 # Simulated range scans (thesis Table 3.1 sensors) by ray casting with Embree 3.
 unpile_module(sensing
   SOURCES src/sensing/sensor.cpp src/sensing/scan.cpp src/sensing/cloud_io.cpp
   PUBLIC unpile::scene
   PRIVATE embree TBB::tbb)
+
+# JSON reports and text summaries of refinement, analysis, plans and scans (CLI and Python share them).
+unpile_module(report
+  SOURCES src/report/reports.cpp src/report/scan_report.cpp
+  PUBLIC unpile::decision unpile::io unpile::refine unpile::sensing)
 
 # Physics-settled piles, removal ground truth and agreement (Bullet, double build, margin 0).
 unpile_module(simulation

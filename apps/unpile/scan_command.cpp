@@ -4,6 +4,7 @@
 
 #include <unpile/core/error.hpp>
 #include <unpile/io/scene_io.hpp>
+#include <unpile/report/scan_report.hpp>
 #include <unpile/scene/container.hpp>
 #include <unpile/sensing/cloud_io.hpp>
 #include <unpile/sensing/scan.hpp>
@@ -20,18 +21,12 @@ namespace {
 
 using nlohmann::json;
 
-// Default station: the thesis' nearest sensor distance (§3.2.3, 0.5 m from the
-// container's front edge) at the container's mid height (§3.2.3, "approximately
-// equal to the middle height"), centred, looking in.
-constexpr double kDefaultDistance = 0.5;
-constexpr double kDefaultHeight = Iso20::kHeight / 2.0;
-
 struct ScanArgs {
   std::string scene, out, report, scene_out;
   std::string sensor = "ideal";
   std::uint64_t seed = 1;
   bool ascii = false, no_noise = false, no_dropout = false, no_visibility = false, static_visibility = false;
-  double distance = kDefaultDistance, height = kDefaultHeight;
+  ScanStation station;
   std::vector<double> position, look_at, fov, resolution, noise, dropout_intensity;
   std::optional<double> max_range, min_range, reflectivity, resolution_scale;
   std::string projection;
@@ -42,8 +37,6 @@ struct ScanArgs {
 [[noreturn]] void optionError(const std::string& option, const std::string& problem) {
   throw InputError("unpile scan", "", option, problem);
 }
-
-json vec(const Vec3& v) { return json::array({v.x(), v.y(), v.z()}); }
 
 SensorModel buildSensor(const ScanArgs& a) {
   SensorModel s;
@@ -86,25 +79,6 @@ SensorModel buildSensor(const ScanArgs& a) {
   return s;
 }
 
-json sensorJson(const SensorModel& s, bool noise, bool dropout) {
-  json j = {{"name", s.name},
-            {"projection", s.projection == Projection::pinhole ? "pinhole" : "tilting"},
-            {"fov_deg", {s.fov_h_deg, s.fov_v_deg}},
-            {"resolution", {s.cols, s.rows}},
-            {"min_range", s.min_range},
-            {"max_range", s.max_range}};
-  j["noise"] = noise ? json{{"sigma", "a + b d + c d^2"}, {"a", s.noise_a}, {"b", s.noise_b}, {"c", s.noise_c},
-                            {"source", s.noise_source}}
-                     : json(nullptr);
-  j["dropout"] = dropout && s.dropout
-                     ? json{{"intensity_lo", s.intensity_lo},
-                            {"intensity_hi", s.intensity_hi},
-                            {"reference_range", s.reference_range > 0.0 ? s.reference_range : s.max_range},
-                            {"default_reflectivity", s.default_reflectivity}}
-                     : json(nullptr);
-  return j;
-}
-
 }  // namespace
 
 Action addScan(CLI::App& app) {
@@ -119,8 +93,8 @@ Action addScan(CLI::App& app) {
   app.add_option("--seed", a->seed, "seed of the range noise and dropout");
   app.add_flag("--no-noise", a->no_noise, "exact ranges");
   app.add_flag("--no-dropout", a->no_dropout, "every ray that hits within range returns");
-  app.add_option("--distance", a->distance, "sensor distance outside the container door, m");
-  app.add_option("--height", a->height, "sensor height above the container floor, m (by default mid height)");
+  app.add_option("--distance", a->station.distance, "sensor distance outside the container door, m");
+  app.add_option("--height", a->station.height, "sensor height above the container floor, m (by default mid height)");
   app.add_option("--position", a->position, "sensor position X Y Z in the scene's frame (overrides --distance, --height)")
       ->expected(3);
   app.add_option("--look-at", a->look_at, "point X Y Z the sensor looks at (default: straight into the container, +x)")
@@ -168,15 +142,14 @@ Action addScan(CLI::App& app) {
     if (!a->scene_out.empty() && a->out.empty()) optionError("--scene-out", "needs --out, the cloud it refers to");
 
     const SceneDocument doc = loadScene(a->scene);
-    const Vec3 container_origin = doc.container_position.value_or(Vec3::Zero());
-    Isometry3 X_WS = doorSensorPose(container_origin, a->distance, a->height);
-    if (!a->position.empty()) X_WS.translation() = doc.q_IS * Vec3(a->position[0], a->position[1], a->position[2]);
-    if (!a->look_at.empty()) {
-      const Vec3 target = doc.q_IS * Vec3(a->look_at[0], a->look_at[1], a->look_at[2]);
-      if ((target - X_WS.translation()).norm() < 1e-9) optionError("--look-at", "coincides with the sensor position");
-      X_WS = lookAtPose(X_WS.translation(), target);
+    if (!a->position.empty()) a->station.position = Vec3(a->position[0], a->position[1], a->position[2]);
+    if (!a->look_at.empty()) a->station.look_at = Vec3(a->look_at[0], a->look_at[1], a->look_at[2]);
+    try {
+      options.X_WS = stationPose(doc, a->station);
+    } catch (const std::invalid_argument& e) {
+      optionError("--look-at", e.what());
     }
-    options.X_WS = X_WS;
+    const Isometry3& X_WS = options.X_WS;
 
     ScanResult result;
     try {
@@ -211,39 +184,7 @@ Action addScan(CLI::App& app) {
       writeJson(scene_json, a->scene_out);
     }
 
-    json objects = json::array(), seen = json::array(), layer = json::array();
-    for (std::size_t i = 0; i < doc.scene.objects.size(); ++i) {
-      const SceneObject& o = doc.scene.objects[i];
-      const ObjectView& v = result.objects[i];
-      json entry = {{"id", o.id}, {"label", i}, {"static", o.is_static}, {"hits", v.hits}, {"points", v.points}};
-      if (o.reflectivity) entry["reflectivity"] = *o.reflectivity;
-      if (v.visibility_computed) {
-        entry["surface_area"] = v.surface_area;
-        entry["visible_area"] = v.visible_area;
-        entry["visible_fraction"] = v.visibleFraction();
-        if (!o.is_static && v.visible_area > 0.0) layer.push_back(o.id);
-      } else {
-        entry["visible_fraction"] = nullptr;
-      }
-      if (!o.is_static && v.points > 0) seen.push_back(o.id);
-      objects.push_back(entry);
-    }
-    json report = {{"sensor", sensorJson(options.sensor, options.noise, options.dropout)},
-                   {"pose", {{"position", vec(p_file)},
-                             {"orientation", {q_file.x(), q_file.y(), q_file.z(), q_file.w()}}}},
-                   {"seed", options.seed},
-                   {"cloud", a->out.empty() ? json(nullptr) : json(a->out)},
-                   {"rays", result.rays},
-                   {"hits", result.hits},
-                   {"dropped", result.dropped},
-                   {"points", result.points.size()},
-                   {"surface_spacing", options.surface_spacing},
-                   {"surface_samples", result.samples},
-                   {"seconds", result.seconds},
-                   {"visibility_seconds", result.visibility_seconds},
-                   {"objects", objects},
-                   {"seen", seen},
-                   {"visible_layer", layer}};
+    const json report = scanJson(doc, options, result, a->out.empty() ? std::nullopt : std::optional(a->out));
     writeJson(report, a->report);
     return 0;
   };

@@ -1,7 +1,9 @@
-// scan: a simulated range scan (unpile scan) as numpy arrays, in the scene file's frame.
+// scan: a simulated range scan (unpile scan) as numpy arrays, in the scene file's frame,
+// and the CLI's report.
 #include "bindings.hpp"
+#include "json_convert.hpp"
 
-#include <unpile/scene/container.hpp>
+#include <unpile/report/scan_report.hpp>
 #include <unpile/sensing/scan.hpp>
 
 #include <pybind11/numpy.h>
@@ -23,32 +25,13 @@ struct ScanReport {
   std::map<std::string, std::optional<double>> visible_fraction;  // None: not estimated
   std::vector<std::string> seen, visible_layer;                   // movable objects
   std::vector<double> sensor_position, sensor_orientation;
+  nlohmann::json json;  // the CLI's scan report, without a cloud file
 };
 
-Vec3 toInternal(const SceneDocument& doc, const std::vector<double>& v, const char* option) {
-  if (v.size() != 3) badOption("scan", option, "expected [x, y, z]");
-  return doc.q_IS * Vec3(v[0], v[1], v[2]);
-}
-
-// The station of the CLI's scan: at the container door unless a position is given.
-Isometry3 sensorPose(const SceneDocument& doc, double distance, double height,
-                     const std::optional<std::vector<double>>& position,
-                     const std::optional<std::vector<double>>& look_at) {
-  Vec3 container_origin = Vec3::Zero();
-  const auto container = doc.json.find("container");
-  if (container != doc.json.end() && container->contains("position")) {
-    const auto& p = (*container)["position"];
-    container_origin = doc.q_IS * Vec3(p[0].get<double>(), p[1].get<double>(), p[2].get<double>());
-  }
-  Isometry3 X_WS = doorSensorPose(container_origin, distance, height);
-  if (position) X_WS.translation() = toInternal(doc, *position, "position");
-  if (look_at) {
-    const Vec3 target = toInternal(doc, *look_at, "look_at");
-    if ((target - X_WS.translation()).norm() < 1e-9)
-      badOption("scan", "look_at", "coincides with the sensor position");
-    X_WS = lookAtPose(X_WS.translation(), target);
-  }
-  return X_WS;
+std::optional<Vec3> point(const std::optional<std::vector<double>>& v, const char* option) {
+  if (!v) return std::nullopt;
+  if (v->size() != 3) badOption("scan", option, "expected [x, y, z]");
+  return Vec3((*v)[0], (*v)[1], (*v)[2]);
 }
 
 SensorModel sensorOf(const std::string& name, std::optional<double> resolution_scale) {
@@ -68,8 +51,10 @@ SensorModel sensorOf(const std::string& name, std::optional<double> resolution_s
   return s;
 }
 
-ScanReport report(const SceneDocument& doc, const ScanResult& result, const Isometry3& X_WS) {
+ScanReport report(const SceneDocument& doc, const ScanOptions& options, const ScanResult& result) {
+  const Isometry3& X_WS = options.X_WS;
   ScanReport r;
+  r.json = scanJson(doc, options, result, std::nullopt);
   const auto n = static_cast<py::ssize_t>(result.points.size());
   r.points = py::array_t<double>({n, py::ssize_t{3}});
   r.labels = py::array_t<std::int32_t>(n);
@@ -113,7 +98,9 @@ void bindScan(py::module_& m) {
       .def_readonly("visible_layer", &ScanReport::visible_layer, "movable objects with a visible fraction > 0")
       .def_readonly("sensor_position", &ScanReport::sensor_position)
       .def_readonly("sensor_orientation", &ScanReport::sensor_orientation, "[x, y, z, w]; sensor x looks ahead")
-      .def("__len__", [](const ScanReport& r) { return r.labels.size(); });
+      .def("__len__", [](const ScanReport& r) { return r.labels.size(); })
+      .def("to_json", [](const ScanReport& r) { return toPython(r.json); },
+           "the report `unpile scan` writes (\"cloud\": None: the points are in .points)");
 
   const ScanOptions d;
   m.def("scan", [](const PyScene& scene, const std::string& sensor, std::uint64_t seed, bool noise, bool dropout,
@@ -123,7 +110,11 @@ void bindScan(py::module_& m) {
     const SceneDocument& doc = scene.doc();
     ScanOptions options;
     options.sensor = sensorOf(sensor, resolution_scale);
-    options.X_WS = sensorPose(doc, distance, height, position, look_at);
+    try {
+      options.X_WS = stationPose(doc, {distance, height, point(position, "position"), point(look_at, "look_at")});
+    } catch (const std::invalid_argument& e) {
+      badOption("scan", "look_at", e.what());
+    }
     options.seed = seed;
     options.noise = noise;
     options.dropout = dropout;
@@ -140,9 +131,9 @@ void bindScan(py::module_& m) {
     } catch (const std::invalid_argument& e) {
       badOption("scan", "sensor", e.what());
     }
-    return report(doc, result, options.X_WS);
+    return report(doc, options, result);
   }, py::arg("scene"), py::arg("sensor") = "ideal", py::arg("seed") = d.seed, py::arg("noise") = d.noise,
-     py::arg("dropout") = d.dropout, py::arg("distance") = 0.5, py::arg("height") = Iso20::kHeight / 2.0,
+     py::arg("dropout") = d.dropout, py::arg("distance") = ScanStation{}.distance, py::arg("height") = ScanStation{}.height,
      py::arg("position") = py::none(), py::arg("look_at") = py::none(), py::arg("resolution_scale") = py::none(),
      py::arg("visibility") = d.visibility, py::arg("static_visibility") = d.static_visibility,
      py::arg("surface_spacing") = d.surface_spacing, py::arg("threads") = d.threads,

@@ -117,7 +117,7 @@ void bindScene(py::module_& m) {
                (o.is_static ? " static>" : ">");
       });
 
-  py::class_<PyScene> scene(m, "Scene", "A scene (CONTRACT.md, \"Scene file\"): objects, poses, masses, friction.");
+  py::class_<PyScene> scene(m, "Scene", "A scene (docs/format.md, \"Scene file\"): objects, poses, masses, friction.");
   scene.def(py::init(&emptyScene), "An empty z-up scene, to fill with the add_* methods.")
       .def_property_readonly("name", [](const PyScene& s) { return s.doc().name; }, "the file it was read from")
       .def_property_readonly("ids", [](const PyScene& s) {

@@ -89,7 +89,7 @@ std::vector<Contact> findContacts(const Scene& scene, const ContactOptions& opti
   std::vector<Contact> contacts;
   for (auto [a, b] : overlappingBoxPairs(boxes, 0.5 * options.tolerance)) {
     if (scene.objects[a].is_static && scene.objects[b].is_static) continue;
-    if (scene.objects[a].is_static) std::swap(a, b);  // the movable one is `a`, as in CONTRACT.md's example
+    if (scene.objects[a].is_static) std::swap(a, b);  // the movable one is `a`, as in docs/format.md's example
     const SceneObject& A = scene.objects[a];
     const SceneObject& B = scene.objects[b];
     for (const ShapePart& pa : A.shape.parts())

@@ -48,7 +48,7 @@ Isometry3 fromBullet(const btTransform& T) {
   return X;
 }
 
-// CONTRACT.md: a contact uses the smaller of its two objects' friction values.
+// docs/format.md: a contact uses the smaller of its two objects' friction values.
 btScalar minimumFriction(const btCollisionObject* a, const btCollisionObject* b) {
   return std::min(a->getFriction(), b->getFriction());
 }

@@ -1,4 +1,4 @@
-// The unpile command line as a user runs it (CONTRACT.md, "Command line"):
+// The unpile command line as a user runs it (docs/format.md, "Command line"):
 // exit statuses, one-line errors, nothing written on bad input, and the JSON
 // that validate, refine, perturb and compare write.
 #include <nlohmann/json.hpp>

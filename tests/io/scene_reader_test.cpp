@@ -1,4 +1,4 @@
-// Reading scene files (CONTRACT.md, "Scene file") and rewriting them.
+// Reading scene files (docs/format.md, "Scene file") and rewriting them.
 #include <unpile/io/scene_io.hpp>
 #include <unpile/scene/container.hpp>
 #include <unpile/scene/overlaps.hpp>

@@ -36,6 +36,21 @@ def test_points_and_labels_equal_the_clis_cloud(tmp_path):
     assert result.visible_fraction == {o["id"]: o["visible_fraction"] for o in report["objects"]}
     assert result.sensor_position == pytest.approx(report["pose"]["position"])
 
+    # The same report as the CLI's, but for the cloud file and the wall-clock times.
+    mine = result.to_json()
+    assert mine["cloud"] is None and report["cloud"] == str(cloud)
+    for timing in ("seconds", "visibility_seconds", "cloud"):
+        del mine[timing], report[timing]
+    assert mine == report
+
+
+def test_a_named_container_position_moves_the_station():
+    scene_json = json.loads(PILE.read_text())
+    scene_json["container"]["position"] = {"x": 1.0, "y": 0.0, "z": 0.5}
+    moved = unpile.scan(unpile.scene_from_json(scene_json), resolution_scale=0.05)
+    at_origin = unpile.scan(unpile.load_scene(PILE), resolution_scale=0.05)
+    assert np.subtract(moved.sensor_position, at_origin.sensor_position) == pytest.approx([1.0, 0.0, 0.5])
+
 
 def test_noiseless_points_lie_on_the_objects_they_name():
     scene = unpile.load_scene(PILE)

@@ -1,5 +1,5 @@
 // The Bullet world behind generate and oracle: exact mass properties, the
-// friction rule of CONTRACT.md, resting contacts with margin 0, and reuse by
+// friction rule of docs/format.md, resting contacts with margin 0, and reuse by
 // reset() that is bit-identical to a new world.
 #include <unpile/simulation/physics_world.hpp>
 

@@ -1,5 +1,5 @@
 #pragma once
-// Reading and writing scene files (CONTRACT.md, "Scene file").
+// Reading and writing scene files (docs/format.md, "Scene file").
 //
 // A scene is read into unpile's internal z-up frame: a scene with another "up"
 // is rotated so that its up becomes +z, which makes y-up and z-up scenes give

@@ -1,6 +1,6 @@
 #pragma once
 // The scene model: rigid objects with shapes, poses in unpile's z-up internal
-// frame, and the physical bounds the analysis may assume (CONTRACT.md).
+// frame, and the physical bounds the analysis may assume (docs/format.md).
 #include <unpile/geometry/shape.hpp>
 
 #include <optional>

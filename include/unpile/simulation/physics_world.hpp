@@ -7,7 +7,7 @@
 // collision margin 0 (Bullet's default margin would round every edge by 4 cm
 // and inflate the shape). Bullet wants a body frame at the centre of mass with
 // principal inertia axes; unpile's centre of mass is the volume centroid
-// (CONTRACT.md), so each object O gets a body frame B (X_OB) and its parts are
+// (docs/format.md), so each object O gets a body frame B (X_OB) and its parts are
 // children of a btCompoundShape at X_BP = X_BO X_OP. Boxes, cylinders and
 // barrels are centred and symmetric, so for them B = O and the hull is used
 // directly. The inertia tensor is the exact one of the polyhedra (uniform
@@ -21,7 +21,7 @@
 // a few microseconds per pair. Bullet's alternatives: GJK/EPA (approximate
 // normals that make resting cylinders and barrels jitter) and its own SAT
 // (exact but ~100 times slower on 36-gons). A contact uses the smaller friction
-// of its two bodies (CONTRACT.md); Bullet's default would multiply them.
+// of its two bodies (docs/format.md); Bullet's default would multiply them.
 //
 // Determinism and reuse: the same calls give the same bytes. reset() empties
 // the world, resets the broad phase's pool (tree, proxy ids), the solver (its
