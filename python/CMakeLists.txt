@@ -41,12 +41,18 @@ install(FILES ${package_sources} DESTINATION ${UNPILE_PYTHON_INSTALL_DIR}/unpile
 
 if(UNPILE_BUILD_TESTS)
   set(test_environment "PYTHONPATH=${CMAKE_BINARY_DIR}/python" "UNPILE_BINARY=$<TARGET_FILE:unpile_cli>")
-  add_test(NAME python_tests
-           COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/tests/python)
+  # One ctest test per pytest file, so that ctest's output names what passed.
+  file(GLOB python_test_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/python/test_*.py)
+  set(python_tests python_example_plan_pile)
+  foreach(file ${python_test_files})
+    get_filename_component(name ${file} NAME_WE)
+    add_test(NAME python.${name} COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${file})
+    list(APPEND python_tests python.${name})
+  endforeach()
   add_test(NAME python_example_plan_pile
            COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/python/plan_pile.py
                    ${PROJECT_SOURCE_DIR}/examples/boxes20_detected.json)
-  set_tests_properties(python_tests python_example_plan_pile PROPERTIES ENVIRONMENT "${test_environment}")
+  set_tests_properties(${python_tests} PROPERTIES ENVIRONMENT "${test_environment}")
 
   # The installed package works on its own: install into a scratch prefix, run the example from there.
   set(scratch_prefix ${CMAKE_BINARY_DIR}/python-install-test)
