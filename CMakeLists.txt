@@ -17,8 +17,12 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 option(UNPILE_BUILD_TESTS "Build the GoogleTest suite" ${PROJECT_IS_TOP_LEVEL})
 option(UNPILE_BUILD_BENCHMARKS "Build the Google Benchmark programs" ${PROJECT_IS_TOP_LEVEL})
 option(UNPILE_BUILD_PYTHON "Build the Python module (pybind11, numpy)" ${PROJECT_IS_TOP_LEVEL})
-option(BUILD_SHARED_LIBS "Build the unpile libraries as shared libraries" OFF)
 include(GNUInstallDirs)
+if(PROJECT_IS_TOP_LEVEL)
+  option(BUILD_SHARED_LIBS "Build the unpile libraries as shared libraries" OFF)
+  # Installed programs and the Python module find the shared libraries beside them.
+  set(CMAKE_INSTALL_RPATH $ORIGIN/../${CMAKE_INSTALL_LIBDIR})
+endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)

@@ -19,7 +19,7 @@ execute_process(
 set(UNPILE_PYTHON_INSTALL_DIR "${unpile_default_python_dir}" CACHE STRING
     "where `cmake --install` puts the unpile package, relative to the install prefix")
 
-set(package_dir ${CMAKE_BINARY_DIR}/python/unpile)
+set(package_dir ${PROJECT_BINARY_DIR}/python/unpile)
 
 # NO_EXTRAS: no link-time optimisation (a slow serial link, and GCC 12's false
 # -Wstringop-overflow alarms in it) and no stripping.
@@ -36,11 +36,14 @@ foreach(source ${package_sources})
   configure_file(${source} ${package_dir}/${name} COPYONLY)
 endforeach()
 
+# With shared unpile libraries (installed by the main component), the module finds them from its own place.
+file(RELATIVE_PATH module_to_libdir /prefix/${UNPILE_PYTHON_INSTALL_DIR}/unpile /prefix/${CMAKE_INSTALL_LIBDIR})
+set_target_properties(_unpile PROPERTIES INSTALL_RPATH $ORIGIN/${module_to_libdir})
 install(TARGETS _unpile LIBRARY DESTINATION ${UNPILE_PYTHON_INSTALL_DIR}/unpile COMPONENT python)
 install(FILES ${package_sources} DESTINATION ${UNPILE_PYTHON_INSTALL_DIR}/unpile COMPONENT python)
 
 if(UNPILE_BUILD_TESTS)
-  set(test_environment "PYTHONPATH=${CMAKE_BINARY_DIR}/python" "UNPILE_BINARY=$<TARGET_FILE:unpile_cli>")
+  set(test_environment "PYTHONPATH=${PROJECT_BINARY_DIR}/python" "UNPILE_BINARY=$<TARGET_FILE:unpile_cli>")
   # One ctest test per pytest file, so that ctest's output names what passed.
   file(GLOB python_test_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/python/test_*.py)
   set(python_tests python_example_plan_pile)
@@ -55,9 +58,9 @@ if(UNPILE_BUILD_TESTS)
   set_tests_properties(${python_tests} PROPERTIES ENVIRONMENT "${test_environment}")
 
   # The installed package works on its own: install into a scratch prefix, run the example from there.
-  set(scratch_prefix ${CMAKE_BINARY_DIR}/python-install-test)
+  set(scratch_prefix ${PROJECT_BINARY_DIR}/python-install-test)
   add_test(NAME python_install
-           COMMAND ${CMAKE_COMMAND} --install ${CMAKE_BINARY_DIR} --component python --prefix ${scratch_prefix})
+           COMMAND ${CMAKE_COMMAND} --install ${PROJECT_BINARY_DIR} --component python --prefix ${scratch_prefix})
   add_test(NAME python_installed_example
            COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/python/plan_pile.py
                    ${PROJECT_SOURCE_DIR}/examples/boxes20_detected.json)

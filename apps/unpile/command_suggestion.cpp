@@ -1,30 +1,14 @@
 #include "command_suggestion.hpp"
 
-#include <algorithm>
+#include "io/field_typos.hpp"  // the edit distance that also finds misspelt scene fields
 
 namespace unpile::cli {
-
-int editDistance(const std::string& a, const std::string& b) {
-  const size_t n = a.size(), m = b.size();
-  std::vector<std::vector<int>> d(n + 1, std::vector<int>(m + 1));
-  for (size_t i = 0; i <= n; ++i) d[i][0] = static_cast<int>(i);
-  for (size_t j = 0; j <= m; ++j) d[0][j] = static_cast<int>(j);
-  for (size_t i = 1; i <= n; ++i) {
-    for (size_t j = 1; j <= m; ++j) {
-      const int substitution = d[i - 1][j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1);
-      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, substitution});
-      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
-        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
-    }
-  }
-  return d[n][m];
-}
 
 std::string nearestName(const std::string& typed, const std::vector<std::string>& names) {
   std::string best;
   int best_distance = 0;
   for (const std::string& name : names) {
-    const int distance = editDistance(typed, name);
+    const int distance = io::editDistance(typed, name);
     if (best.empty() || distance < best_distance) {
       best = name;
       best_distance = distance;

@@ -5,10 +5,6 @@
 
 namespace unpile::cli {
 
-// Edit distance counting insertions, deletions, substitutions and swaps of
-// adjacent letters ("plna" is one from "plan").
-int editDistance(const std::string& a, const std::string& b);
-
 // The name in `names` nearest to `typed`, or "" when none is near enough to be
 // a typo of it (at most two edits, and fewer than half of `typed`'s letters).
 std::string nearestName(const std::string& typed, const std::vector<std::string>& names);

@@ -2,6 +2,7 @@
 // Progress of long runs on stderr (generate, oracle, agree, analyze).
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <string>
@@ -63,7 +64,7 @@ class ProgressBar {
   std::string compose(long done, long total, const std::string& note, double fraction,
                       std::chrono::steady_clock::time_point now) const {
     constexpr int kWidth = 30;
-    const int filled = static_cast<int>(kWidth * done / total);
+    const int filled = std::clamp(static_cast<int>(kWidth * done / total), 0, kWidth);
     std::string s = label_ + " [" + std::string(filled, '#') + std::string(kWidth - filled, '.') + "] " +
                     std::to_string(done) + "/" + std::to_string(total) + " " + unit_;
     if (!note.empty()) s += ", " + note;

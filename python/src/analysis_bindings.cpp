@@ -82,9 +82,7 @@ struct AnalysisResult {
 
   const Scene& scene() const { return doc->scene; }
   ObjectResult object(const ObjectDecision& o) const {
-    ObjectResult r{scene().objects[o.object].id, o.cost, idsOf(scene(), o.supports), o.safe(), o.determined, {}};
-    if (o.verified_moved) r.verified_moved = idsOf(scene(), *o.verified_moved);
-    return r;
+    return {o.id, o.cost, o.supports_ids, o.safe(), o.determined, o.verified_moved_ids};
   }
 };
 
@@ -140,13 +138,13 @@ void bindAnalysisResult(py::module_& m) {
         return a.analysis.support.side_friction ? "side_friction" : "thesis";
       })
       .def_property_readonly("unstable", [](const AnalysisResult& a) {
-        return idsOf(a.scene(), a.analysis.support.unstable);
+        return a.analysis.support.unstable_ids;
       })
       .def_property_readonly("undetermined", [](const AnalysisResult& a) {
-        return idsOf(a.scene(), a.analysis.support.undetermined);
+        return a.analysis.support.undetermined_ids;
       })
       .def_property_readonly("safest", [](const AnalysisResult& a) {
-        return idsOf(a.scene(), a.analysis.decision.safest);
+        return a.analysis.decision.safest_ids;
       }, "ids of the determined movable objects of least cost")
       .def_property_readonly("objects", [](const AnalysisResult& a) {
         std::vector<ObjectResult> objects;
@@ -182,7 +180,7 @@ void bindAnalysisResult(py::module_& m) {
            "The objects grouped by cost (unpile analyze --format table).")
       .def("__repr__", [](const AnalysisResult& a) {
         std::string safest;
-        for (const std::string& id : idsOf(a.scene(), a.analysis.decision.safest)) safest += " " + id;
+        for (const std::string& id : a.analysis.decision.safest_ids) safest += " " + id;
         return "<unpile.Analysis safest:" + (safest.empty() ? " none" : safest) + ">";
       });
 }
@@ -199,11 +197,7 @@ void bindPlanResult(py::module_& m) {
   py::class_<PlanResult>(m, "Plan", "An unloading sequence (unpile plan).")
       .def_property_readonly("steps", [](const PlanResult& p) {
         std::vector<PlanStepResult> steps;
-        const Scene& scene = p.doc->scene;
-        for (const PlanStep& s : p.plan.steps)
-          steps.push_back({scene.objects[s.object].id, s.cost,
-                           s.hold ? std::optional<std::string>(scene.objects[*s.hold].id) : std::nullopt,
-                           idsOf(scene, s.moved)});
+        for (const PlanStep& s : p.plan.steps) steps.push_back({s.id, s.cost, s.hold_id, s.moved_ids});
         return steps;
       })
       .def_property_readonly("complete", [](const PlanResult& p) { return p.plan.complete; })

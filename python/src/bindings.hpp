@@ -29,12 +29,6 @@ class PyScene {
   std::shared_ptr<const SceneDocument> doc_;
 };
 
-inline std::vector<std::string> idsOf(const Scene& scene, const std::vector<int>& objects) {
-  std::vector<std::string> ids;
-  for (int i : objects) ids.push_back(scene.objects[i].id);
-  return ids;
-}
-
 // The scene index of `id`; KeyError when there is none.
 inline int indexOf(const Scene& scene, const std::string& id) {
   const std::optional<int> i = scene.find(id);

@@ -13,6 +13,10 @@ nlohmann::json toJson(py::handle object) {
     try {
       return object.cast<long long>();
     } catch (const py::cast_error&) {
+    }
+    try {
+      return object.cast<unsigned long long>();  // seeds up to 2^64 - 1
+    } catch (const py::cast_error&) {
       return object.cast<double>();  // beyond 64 bits
     }
   }

@@ -52,7 +52,6 @@ SensorModel sensorOf(const std::string& name, std::optional<double> resolution_s
 }
 
 ScanReport report(const SceneDocument& doc, const ScanOptions& options, const ScanResult& result) {
-  const Isometry3& X_WS = options.X_WS;
   ScanReport r;
   r.json = scanJson(doc, options, result, std::nullopt);
   const auto n = static_cast<py::ssize_t>(result.points.size());
@@ -76,9 +75,8 @@ ScanReport report(const SceneDocument& doc, const ScanOptions& options, const Sc
   r.rays = result.rays;
   r.hits = result.hits;
   r.dropped = result.dropped;
-  const Quat q = (doc.q_IS.conjugate() * Quat(X_WS.linear())).normalized();
-  r.sensor_position = fileFrameList(doc, X_WS.translation());
-  r.sensor_orientation = {q.x(), q.y(), q.z(), q.w()};
+  r.sensor_position = r.json["pose"]["position"].get<std::vector<double>>();
+  r.sensor_orientation = r.json["pose"]["orientation"].get<std::vector<double>>();
   return r;
 }
 
@@ -107,7 +105,8 @@ void bindScan(py::module_& m) {
                    double distance, double height, std::optional<std::vector<double>> position,
                    std::optional<std::vector<double>> look_at, std::optional<double> resolution_scale,
                    bool visibility, bool static_visibility, double surface_spacing, int threads) {
-    const SceneDocument& doc = scene.doc();
+    const auto held = scene.shared();  // kept alive while the GIL is released, whatever other threads edit
+    const SceneDocument& doc = *held;
     ScanOptions options;
     options.sensor = sensorOf(sensor, resolution_scale);
     try {

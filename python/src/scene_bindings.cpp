@@ -126,7 +126,7 @@ void bindScene(py::module_& m) {
         return ids;
       }, "every object's id, container walls included, in scene order")
       .def_property_readonly("movable_ids", [](const PyScene& s) {
-        return idsOf(s.doc().scene, s.doc().scene.movableObjects());
+        return s.doc().scene.idsOf(s.doc().scene.movableObjects());
       })
       .def("__len__", [](const PyScene& s) { return s.doc().scene.objects.size(); })
       .def("__contains__", [](const PyScene& s, const std::string& id) { return s.doc().scene.find(id).has_value(); })

@@ -102,12 +102,12 @@ void bindSimulation(py::module_& m) {
       .def_property_readonly("removals", [](const OracleReport& r) {
         std::vector<RemovalResult> removals;
         for (const RemovalOutcome& o : r.result.removals)
-          removals.push_back({r.doc->scene.objects[o.removed].id, idsOf(r.doc->scene, o.moved), o.max_translation,
+          removals.push_back({o.removed_id, o.moved_ids, o.max_translation,
                               o.max_rotation_deg});
         return removals;
       })
       .def_property_readonly("control_moved", [](const OracleReport& r) {
-        return idsOf(r.doc->scene, r.result.control_moved);
+        return r.result.control_moved_ids;
       }, "objects that moved with nothing removed (a pile not at rest)")
       .def("to_json", [](const OracleReport& r) { return toPython(oracleJson(r.doc->scene, r.result, r.options)); },
            "The report `unpile oracle` writes, as a dict.");

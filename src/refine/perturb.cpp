@@ -4,6 +4,18 @@
 #include <numbers>
 
 namespace unpile {
+namespace {
+
+// Three draws in a fixed order (z, y, x: GCC's order of the constructor arguments
+// when the bundled noisy scenes were made), whatever the compiler evaluates first.
+Vec3 gaussianVec3(Random& random, double sigma) {
+  const double z = random.gaussian(sigma);
+  const double y = random.gaussian(sigma);
+  const double x = random.gaussian(sigma);
+  return {x, y, z};
+}
+
+}  // namespace
 
 Scene perturb(const Scene& scene, const PerturbOptions& options) {
   Scene noisy = scene;
@@ -12,10 +24,10 @@ Scene perturb(const Scene& scene, const PerturbOptions& options) {
   const double sigma_r = options.sigma_rotation_deg * std::numbers::pi / 180.0;
   for (SceneObject& o : noisy.objects) {
     if (o.is_static) continue;
-    const Vec3 dt(random.gaussian(sigma_t), random.gaussian(sigma_t), random.gaussian(sigma_t));
+    const Vec3 dt = gaussianVec3(random, sigma_t);
     // Noise on the roll, pitch and yaw of the pose: R' = Rz(y+dy) Ry(p+dp) Rx(r+dr).
     const Vec3 ypr = o.X_WO.linear().eulerAngles(2, 1, 0);
-    const Vec3 noisy_ypr = ypr + Vec3(random.gaussian(sigma_r), random.gaussian(sigma_r), random.gaussian(sigma_r));
+    const Vec3 noisy_ypr = ypr + gaussianVec3(random, sigma_r);
     const Mat3 R = (Eigen::AngleAxisd(noisy_ypr[0], Vec3::UnitZ()) * Eigen::AngleAxisd(noisy_ypr[1], Vec3::UnitY()) *
                     Eigen::AngleAxisd(noisy_ypr[2], Vec3::UnitX())).toRotationMatrix();
     o.X_WO.linear() = R;

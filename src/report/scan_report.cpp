@@ -56,7 +56,7 @@ nlohmann::json scanJson(const SceneDocument& doc, const ScanOptions& options, co
     if (!o.is_static && v.points > 0) seen.push_back(o.id);
     objects.push_back(entry);
   }
-  const Quat q = doc.q_IS.conjugate() * Quat(options.X_WS.linear());
+  const Quat q = (doc.q_IS.conjugate() * Quat(options.X_WS.linear())).normalized();
   const Vec3 p = toFileFrame(doc, options.X_WS.translation());
   return {{"sensor", sensorJson(options.sensor, options.noise, options.dropout)},
           {"pose", {{"position", {p.x(), p.y(), p.z()}}, {"orientation", {q.x(), q.y(), q.z(), q.w()}}}},

@@ -73,16 +73,19 @@ Scene stackedBoxPile(const StackedPileOptions& o) {
       const Piece piece = nextPiece(lying_below);
       SceneObject object;
       if (piece == Piece::kBox) {
-        const Vec3 size(rng.uniform(o.min_side, o.max_side), rng.uniform(o.min_side, o.max_side),
-                        rng.uniform(o.min_height, o.max_height));
+        // Drawn z, y, x: the order in which GCC evaluated the constructor's
+        // arguments when these piles were made, fixed here for every compiler.
+        const double height_z = rng.uniform(o.min_height, o.max_height);
+        const double side_y = rng.uniform(o.min_side, o.max_side);
+        const double side_x = rng.uniform(o.min_side, o.max_side);
+        const Vec3 size(side_x, side_y, height_z);
         if (z + size.z() > Iso20::kHeight) break;
         object.id = label('B', ++placed);
         object.shape = Shape(ConvexPolyhedron::box(size));
-        // Both offsets drawn inside one constructor call, as the box piles always were:
-        // the order of the draws is the compiler's (GCC: y first), kept so that box
-        // piles stay what they were.
-        object.X_WO.translation() =
-            Vec3(x + rng.uniform(-o.jitter, o.jitter), y + rng.uniform(-o.jitter, o.jitter), z + 0.5 * size.z());
+        // The offsets drawn y first, as GCC did when these piles were made.
+        const double jitter_y = rng.uniform(-o.jitter, o.jitter);
+        const double jitter_x = rng.uniform(-o.jitter, o.jitter);
+        object.X_WO.translation() = Vec3(x + jitter_x, y + jitter_y, z + 0.5 * size.z());
         z += size.z();
       } else if (piece == Piece::kLying) {
         // Axis along y; turned half a segment about it so that a facet is at the bottom

@@ -109,8 +109,12 @@ std::vector<Drawn> drawObjects(const GenerateOptions& o) {
     d.kind = kinds[i];
     switch (d.kind) {
       case PileKind::kBox: {
-        const Vec3 size(rng.uniform(o.box_side.min, o.box_side.max), rng.uniform(o.box_side.min, o.box_side.max),
-                        rng.uniform(o.box_side.min, o.box_side.max));
+        // Drawn z, y, x: the order in which GCC evaluated the constructor's
+        // arguments when the bundled piles were made, fixed here for every compiler.
+        const double side_z = rng.uniform(o.box_side.min, o.box_side.max);
+        const double side_y = rng.uniform(o.box_side.min, o.box_side.max);
+        const double side_x = rng.uniform(o.box_side.min, o.box_side.max);
+        const Vec3 size(side_x, side_y, side_z);
         d.id = "B" + std::to_string(++count[0]);
         d.shape_json = {{"type", "box"}, {"size", vec(size)}};
         d.shape = Shape(ConvexPolyhedron::box(size));

@@ -104,10 +104,11 @@ OracleResult runOnce(const Scene& scene, const OracleOptions& o) {
   std::vector<Trace> traces(tasks.size());
   std::mutex progress_mutex;
   int done = 0;
-  auto newWorld = [&] { return std::make_unique<PhysicsWorld>(scene, runner.materials_, o.physics); };
-  parallelFor(static_cast<int>(tasks.size()), o.threads, newWorld,
+  // Each thread builds its world at its first task (and at every task without reuse).
+  auto noWorldYet = [] { return std::unique_ptr<PhysicsWorld>(); };
+  parallelFor(static_cast<int>(tasks.size()), o.threads, noWorldYet,
               [&](std::unique_ptr<PhysicsWorld>& world, int k) {
-                if (!o.reuse_world) world = newWorld();
+                if (!world || !o.reuse_world) world = std::make_unique<PhysicsWorld>(scene, runner.materials_, o.physics);
                 traces[k] = runner.run(*world, tasks[k]);
                 std::lock_guard<std::mutex> lock(progress_mutex);
                 ++done;

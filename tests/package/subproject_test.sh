@@ -23,7 +23,9 @@ build_type=$(sed -n 's/^CMAKE_BUILD_TYPE:[A-Z]*=//p' "$work/build/CMakeCache.txt
 if [ -n "$build_type" ]; then
   echo "the parent's CMAKE_BUILD_TYPE was set to '$build_type'"; exit 1
 fi
-if grep -q '^CMAKE_RUNTIME_OUTPUT_DIRECTORY' "$work/build/CMakeCache.txt"; then
-  echo "the parent's cache got CMAKE_RUNTIME_OUTPUT_DIRECTORY"; exit 1
-fi
+for variable in CMAKE_RUNTIME_OUTPUT_DIRECTORY BUILD_SHARED_LIBS Python3_EXECUTABLE; do
+  if grep -q "^$variable:" "$work/build/CMakeCache.txt"; then
+    echo "the parent's cache got $variable"; exit 1
+  fi
+done
 echo "subproject: parent's cache untouched, no unpile tests or benchmarks"

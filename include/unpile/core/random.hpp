@@ -33,7 +33,7 @@ class Random {
   std::uint64_t bits() { return engine_(); }
   // Uniform in [0, 1): the top 53 bits of one engine output.
   double uniform() { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }
-  // Uniform in [lo, hi] (lo when lo == hi).
+  // Uniform in [lo, hi) (lo when lo == hi).
   double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
   // Uniform integer in [0, n), n > 0 (multiply-shift; bias below 2^-53 * n).
   int index(int n) { return static_cast<int>(uniform() * n); }
