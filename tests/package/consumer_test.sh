@@ -23,8 +23,9 @@ cmake --build "$work/cmake-build" > /dev/null
 # pkg-config: static archives need their private dependencies (--static).
 export PKG_CONFIG_PATH=$(dirname "$(find "$prefix" -name unpile.pc)")
 # shellcheck disable=SC2046
+# (The rpath matters only for a shared build in a prefix the loader does not search.)
 g++ -std=c++20 -O1 "$source/examples/safest_object.cpp" -o "$work/pkgconfig-safest" \
-    $(pkg-config --cflags unpile) $(pkg-config --static --libs unpile)
+    $(pkg-config --cflags unpile) $(pkg-config --static --libs unpile) -Wl,-rpath,"$(pkg-config --variable=libdir unpile)"
 
 expected=$("$in_tree" "$scene")
 grep -q '^take first: ' <<< "$expected" || { echo "in-tree program gave no answer: $expected"; exit 1; }
