@@ -49,6 +49,23 @@ double FieldContext::positive(const nlohmann::json& value, const std::string& fi
   return x;
 }
 
+double FieldContext::within(const nlohmann::json& value, const std::string& field, double lo, double hi,
+                            const std::string& unit) const {
+  const double x = number(value, field);
+  if (x < lo || x > hi) {
+    char range[96];
+    std::snprintf(range, sizeof range, "must be between %g and %g%s%s, got ", lo, hi, unit.empty() ? "" : " ",
+                  unit.c_str());
+    fail(field, range + value.dump());
+  }
+  return x;
+}
+
+double FieldContext::extent(const nlohmann::json& value, const std::string& field) const {
+  positive(value, field);
+  return within(value, field, kMinExtent, kMaxExtent, "m");
+}
+
 int FieldContext::integer(const nlohmann::json& value, const std::string& field) const {
   if (!value.is_number_integer()) fail(field, "expected an integer, got " + value.dump());
   if (value.is_number_unsigned() ? value.get<std::uint64_t>() > static_cast<std::uint64_t>(INT_MAX)
@@ -75,10 +92,16 @@ Vec3 FieldContext::vec3(const nlohmann::json& value, const std::string& field) c
 }
 
 Vec3 FieldContext::point(const nlohmann::json& value, const std::string& field) const {
-  if (!value.is_object()) return vec3(value, field);
+  if (!value.is_object()) {
+    const Vec3 p = vec3(value, field);
+    for (int i = 0; i < 3; ++i) within(value[i], field + "[" + std::to_string(i) + "]", -kMaxCoordinate, kMaxCoordinate, "m");
+    return p;
+  }
   const FieldContext named = nested(field);
-  return {named.number(named.required(value, "x"), "x"), named.number(named.required(value, "y"), "y"),
-          named.number(named.required(value, "z"), "z")};
+  auto coordinate = [&](const char* axis) {
+    return named.within(named.required(value, axis), axis, -kMaxCoordinate, kMaxCoordinate, "m");
+  };
+  return {coordinate("x"), coordinate("y"), coordinate("z")};
 }
 
 Quat FieldContext::quaternion(const nlohmann::json& value, const std::string& field) const {
@@ -92,7 +115,10 @@ Quat FieldContext::quaternion(const nlohmann::json& value, const std::string& fi
     q = Quat(number(value[3], field + "[3]"), number(value[0], field + "[0]"), number(value[1], field + "[1]"),
              number(value[2], field + "[2]"));
   }
-  if (q.norm() < 1e-12) fail(field, "quaternion has zero length");
+  // Scaled first, so that [1e200, 0, 0, 1e200] is the rotation it means, not an overflow.
+  const double largest = q.coeffs().cwiseAbs().maxCoeff();
+  if (largest == 0.0) fail(field, "quaternion has zero length");
+  q.coeffs() /= largest;
   return q.normalized();
 }
 

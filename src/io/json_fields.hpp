@@ -11,6 +11,14 @@
 
 namespace unpile::io {
 
+// The ranges the geometry, the LPs and the physics are built for (docs/format.md,
+// "Limits"): beyond them CLP and Bullet lose their precision or abort.
+inline constexpr double kMinExtent = 1e-6, kMaxExtent = 1e3;  // m: sizes, radii, heights, vertex coordinates
+inline constexpr double kMaxCoordinate = 1e6;                 // m: |position| components
+inline constexpr double kMinMass = 1e-3, kMaxMass = 1e5;       // kg
+inline constexpr double kMaxFriction = 10.0;
+inline constexpr int kMaxNesting = 256;                       // levels of JSON arrays and objects
+
 // `text` with control characters escaped, so that an error message stays one line
 // whatever strings the file holds (ids, type names, file names).
 std::string oneLine(const std::string& text);
@@ -32,6 +40,11 @@ class FieldContext {
 
   double number(const nlohmann::json& value, const std::string& field) const;
   double positive(const nlohmann::json& value, const std::string& field) const;
+  // A number in [lo, hi]; the message names the range and its unit.
+  double within(const nlohmann::json& value, const std::string& field, double lo, double hi,
+                const std::string& unit) const;
+  // A positive length within [kMinExtent, kMaxExtent].
+  double extent(const nlohmann::json& value, const std::string& field) const;
   int integer(const nlohmann::json& value, const std::string& field) const;
   bool boolean(const nlohmann::json& value, const std::string& field) const;
   std::string string(const nlohmann::json& value, const std::string& field) const;

@@ -25,21 +25,26 @@ struct Defaults {
   double friction = 0.5;
 };
 
+double mass(const FieldContext& ctx, const json& value, const std::string& field) {
+  ctx.positive(value, field);
+  return ctx.within(value, field, io::kMinMass, io::kMaxMass, "kg");
+}
+
 void readMass(const FieldContext& ctx, const json& value, double& min, double& max) {
   if (value.is_array()) {
     if (value.size() != 2) ctx.fail("mass", "expected a number or [min, max]");
-    min = ctx.positive(value[0], "mass[0]");
-    max = ctx.positive(value[1], "mass[1]");
+    min = mass(ctx, value[0], "mass[0]");
+    max = mass(ctx, value[1], "mass[1]");
     if (min > max) ctx.fail("mass", "min " + value[0].dump() + " exceeds max " + value[1].dump());
   } else {
-    min = max = ctx.positive(value, "mass");
+    min = max = mass(ctx, value, "mass");
   }
 }
 
 double readFriction(const FieldContext& ctx, const json& value) {
   const double mu = ctx.number(value, "friction");
   if (mu < 0.0) ctx.fail("friction", "must not be negative");
-  return mu;
+  return ctx.within(value, "friction", 0.0, io::kMaxFriction, "");
 }
 
 int readSegments(const FieldContext& ctx, const json& shape) {
@@ -73,26 +78,33 @@ Isometry3 readPose(const FieldContext& ctx, const json& pose) {
 ConvexPolyhedron readConvexPart(const FieldContext& ctx, const json& shape, const std::string& type) {
   try {
     if (type == "box") {
-      const Vec3 size = ctx.vec3(ctx.required(shape, "size"), "size");
+      const json& size_json = ctx.required(shape, "size");
+      const Vec3 size = ctx.vec3(size_json, "size");
       if ((size.array() <= 0.0).any()) ctx.fail("size", "extents must be positive");
+      for (int i = 0; i < 3; ++i) ctx.extent(size_json[i], "size[" + std::to_string(i) + "]");
       return ConvexPolyhedron::box(size);
     }
     if (type == "cylinder") {
-      const double r = ctx.positive(ctx.required(shape, "radius"), "radius");
-      const double h = ctx.positive(ctx.required(shape, "height"), "height");
+      const double r = ctx.extent(ctx.required(shape, "radius"), "radius");
+      const double h = ctx.extent(ctx.required(shape, "height"), "height");
       return ConvexPolyhedron::cylinder(r, h, readSegments(ctx, shape));
     }
     if (type == "barrel") {
-      const double r = ctx.positive(ctx.required(shape, "radius"), "radius");
-      const double r_mid = ctx.positive(ctx.required(shape, "radius_mid"), "radius_mid");
-      const double h = ctx.positive(ctx.required(shape, "height"), "height");
+      const double r = ctx.extent(ctx.required(shape, "radius"), "radius");
+      const double r_mid = ctx.extent(ctx.required(shape, "radius_mid"), "radius_mid");
+      const double h = ctx.extent(ctx.required(shape, "height"), "height");
       if (r_mid < r) ctx.fail("radius_mid", "must be at least radius (the barrel is widest at mid height)");
       return ConvexPolyhedron::barrel(r, r_mid, h, readSegments(ctx, shape));
     }
     if (type == "convex") {
       const json& list = ctx.array(ctx.required(shape, "vertices"), "vertices");
       Vec3List points;
-      for (size_t i = 0; i < list.size(); ++i) points.push_back(ctx.vec3(list[i], "vertices[" + std::to_string(i) + "]"));
+      for (size_t i = 0; i < list.size(); ++i) {
+        const std::string field = "vertices[" + std::to_string(i) + "]";
+        points.push_back(ctx.vec3(list[i], field));
+        for (int j = 0; j < 3; ++j)
+          ctx.within(list[i][j], field + "[" + std::to_string(j) + "]", -io::kMaxExtent, io::kMaxExtent, "m");
+      }
       if (points.size() < 4) ctx.fail("vertices", "fewer than 4 vertices");
       return ConvexPolyhedron::hull(points);
     }
@@ -277,7 +289,31 @@ class OverflowLocator : public nlohmann::json_sax<json> {
   failAt(name, repaired, first.path, "number out of range (not finite): " + first.token);
 }
 
+// nlohmann's parser and the json destructor recurse once per level, so a file of
+// 40,000 nested arrays would overflow the stack: such nesting is refused first.
+bool nestedTooDeep(const std::string& text) {
+  int depth = 0;
+  bool in_string = false, escaped = false;
+  for (const char c : text) {
+    if (in_string) {
+      if (escaped) escaped = false;
+      else if (c == '\\') escaped = true;
+      else if (c == '"') in_string = false;
+    } else if (c == '"') {
+      in_string = true;
+    } else if (c == '[' || c == '{') {
+      if (++depth > io::kMaxNesting) return true;
+    } else if (c == ']' || c == '}') {
+      --depth;
+    }
+  }
+  return false;
+}
+
 json parseText(const std::string& text, const std::string& name) {
+  if (nestedTooDeep(text))
+    throw InputError(oneLine(name), "", "",
+                     "unreadable JSON: nested deeper than " + std::to_string(io::kMaxNesting) + " levels");
   try {
     return json::parse(text);
   } catch (const json::out_of_range&) {
@@ -301,8 +337,9 @@ SceneDocument parseScene(const json& input, const std::string& name) {
 
   if (const json* up = ctx.optional(input, "up")) {
     const Vec3 u = ctx.vec3(*up, "up");
-    if (u.norm() < 1e-12) ctx.fail("up", "must not be the zero vector");
-    doc.q_IS = Quat::FromTwoVectors(u.normalized(), kUp);
+    const double largest = u.cwiseAbs().maxCoeff();  // scaled first: [0, 1e200, 0] is y up
+    if (largest == 0.0) ctx.fail("up", "must not be the zero vector");
+    doc.q_IS = Quat::FromTwoVectors((u / largest).normalized(), kUp);
   }
   const Isometry3 X_IS(doc.q_IS);
 

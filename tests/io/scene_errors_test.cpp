@@ -147,6 +147,27 @@ std::vector<BadCase> badCases() {
       {"infinite_top_level", scene(ok, R"("meta": {"scale": 1e999}, )"), "", "meta.scale", "finite"},
       {"infinite_in_object_without_id", scene(R"({"pose": {"position": [1e999, 0, 0]}})"), "",
        "objects[0].pose.position[0]", "finite"},
+      // Beyond the limits of docs/format.md, where CLP and Bullet abort or lose precision.
+      {"nested_too_deep", R"({"objects": [], "x": )" + std::string(40000, '[') + std::string(40000, ']') + "}", "", "",
+       "nested deeper than 256"},
+      {"box_size_huge", shape(R"({"type": "box", "size": [1e300, 1, 1]})"), "B1", "shape.size[0]",
+       "between 1e-06 and 1000 m"},
+      {"box_size_below_sliver_limit", shape(R"({"type": "box", "size": [1, 1e-9, 1]})"), "B1", "shape.size[1]",
+       "between"},
+      {"cylinder_radius_huge", shape(R"({"type": "cylinder", "radius": 1e4, "height": 1})"), "B1", "shape.radius",
+       "between"},
+      {"barrel_height_huge", shape(R"({"type": "barrel", "radius": 0.3, "radius_mid": 0.4, "height": 5e3})"), "B1",
+       "shape.height", "between"},
+      {"convex_vertex_far", shape(R"({"type": "convex", "vertices": [[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1e4]]})"),
+       "B1", "shape.vertices[3][2]", "between"},
+      {"mass_huge", field(R"("mass": 1e300)"), "B1", "mass", "between 0.001 and 100000 kg"},
+      {"mass_range_huge", field(R"("mass": [1, 1e50])"), "B1", "mass[1]", "between"},
+      {"mass_tiny", field(R"("mass": 1e-9)"), "B1", "mass", "between"},
+      {"friction_huge", field(R"("friction": 100)"), "B1", "friction", "between 0 and 10, got 100"},
+      {"position_far", pose(R"({"position": [1e300, 0, 0]})"), "B1", "pose.position[0]", "between -1e+06 and 1e+06 m"},
+      {"named_position_far", pose(R"({"position": {"x": 0, "y": -2e6, "z": 0}})"), "B1", "pose.position.y", "between"},
+      {"container_far", scene(ok, R"("container": {"type": "iso20", "position": [1e300, 0, 0]}, )"), "",
+       "container.position[0]", "between"},
   };
 }
 
@@ -215,7 +236,7 @@ TEST_F(SceneErrors, TheValidBaseOfEveryCaseIsAccepted) {
       shape(R"({"type": "barrel", "radius": 0.2, "radius_mid": 0.3, "height": 1, "segments": 8})"),
       shape(R"({"type": "convex", "vertices": [[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]]})"),
       shape(R"({"type": "compound", "parts": [{"type": "box", "size": [1, 1, 1], "pose": {"position": [0, 0, 0], "rpy": [0, 0, 1]}}]})"),
-      pose(R"({"position": [0, 0, 1e300], "orientation": [0, 0, 0, 3]})"),
+      pose(R"({"position": [0, 0, 1e6], "orientation": [0, 0, 0, 3]})"),
       field(R"("mass": [2, 2], "friction": 0, "static": false, "extra": {"weights": [1, 1e-999]})"),
   };
   for (size_t i = 0; i < good.size(); ++i) {

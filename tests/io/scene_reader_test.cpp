@@ -218,6 +218,33 @@ TEST(SceneReader, QuaternionIsXyzwAndNormalised) {
   expectNear(object(doc, "cyl").X_WO.linear(), Mat3::Identity(), 0.0);
 }
 
+// Huge but finite components mean the direction they point in; scaling first
+// keeps their squares from overflowing.
+TEST(SceneReader, HugeQuaternionAndUpAreScaledBeforeNormalising) {
+  const SceneDocument huge = parseScene(json::parse(R"({"up": [0, 1e200, 0], "objects": [
+      {"id": "b", "shape": {"type": "box", "size": [1, 2, 3]},
+       "pose": {"position": [0, 0, 0], "orientation": [1e200, 0, 0, 1e200]}}]})"), "huge");
+  const SceneDocument plain = parseScene(json::parse(R"({"up": [0, 1, 0], "objects": [
+      {"id": "b", "shape": {"type": "box", "size": [1, 2, 3]},
+       "pose": {"position": [0, 0, 0], "orientation": [1, 0, 0, 1]}}]})"), "plain");
+  expectNear(huge.q_IS.coeffs(), plain.q_IS.coeffs(), 1e-15);
+  expectNear(object(huge, "b").X_WO.matrix(), object(plain, "b").X_WO.matrix(), 1e-15);
+  // A quarter turn about x takes the file's z to -y, which is down when y is up.
+  expectNear(object(plain, "b").X_WO.linear() * Vec3::UnitZ(), Vec3(0, 0, -1), 1e-15);
+}
+
+// The limits are inclusive: a 1 µm sliver, 1 km sides and friction 10 are read.
+TEST(SceneReader, ValuesAtTheLimitsAreRead) {
+  const SceneDocument doc = parseScene(json::parse(R"({"objects": [
+      {"id": "sliver", "shape": {"type": "box", "size": [1, 1e-6, 1]}, "pose": {"position": [1e6, 0, 0]},
+       "mass": [1e-3, 1e5], "friction": 10},
+      {"id": "slab", "static": true, "shape": {"type": "box", "size": [1000, 1000, 1]},
+       "pose": {"position": {"x": -1e6, "y": 0, "z": 0}}}]})"), "limits");
+  expectNear(object(doc, "sliver").X_WO.translation(), Vec3(1e6, 0, 0), 0.0);
+  EXPECT_DOUBLE_EQ(object(doc, "sliver").mass_max, 1e5);
+  EXPECT_DOUBLE_EQ(object(doc, "sliver").friction, 10.0);
+}
+
 TEST(SceneReader, RpyIsFixedAxisRollPitchYaw) {
   const SceneDocument doc = readScene(dataPath("all_shapes.json"));
   expectNear(object(doc, "cyl8").X_WO.linear(), rotZ(0.5));
