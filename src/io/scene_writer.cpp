@@ -92,22 +92,53 @@ nlohmann::json newSceneJson(const Scene& scene, bool iso20_container) {
 
 void writeJson(const nlohmann::json& json, const std::string& path) { writeText(json.dump(2) + "\n", path); }
 
+namespace {
+
+namespace fs = std::filesystem;
+
+// What `path` finally names: symbolic links followed, even to a file not yet there.
+fs::path throughLinks(fs::path path) {
+  for (int hops = 0; hops < 40; ++hops) {
+    std::error_code error;
+    if (!fs::is_symlink(fs::symlink_status(path, error))) return path;
+    const fs::path next = fs::read_symlink(path, error);
+    if (error) throw std::runtime_error("cannot write " + path.string() + ": " + error.message());
+    path = next.is_absolute() ? next : path.parent_path() / next;
+  }
+  throw std::runtime_error("cannot write " + path.string() + ": too many levels of symbolic links");
+}
+
+void writeOrFail(const fs::path& file, const std::string& text, const std::string& path) {
+  std::ofstream out(file, std::ios::binary | std::ios::trunc);
+  if (!out || !(out << text) || !out.flush()) throw std::runtime_error("cannot write " + path);
+}
+
+}  // namespace
+
 void writeText(const std::string& text, const std::string& path) {
   if (path.empty() || path == "-") {
     std::cout << text << std::flush;
     return;
   }
-  const std::filesystem::path target(path);
-  const std::filesystem::path temp = target.string() + ".tmp" + std::to_string(::getpid());
-  {
-    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-    if (!out || !(out << text) || !out.flush()) {
-      std::error_code ignored;
-      std::filesystem::remove(temp, ignored);
-      throw std::runtime_error("cannot write " + path);
-    }
+  // A link is written through (the link stays), a FIFO or a device is written
+  // into, never replaced; a regular file is replaced whole by renaming a
+  // finished temporary beside it onto it.
+  const fs::path target = throughLinks(path);
+  std::error_code error;
+  const fs::file_status status = fs::status(target, error);
+  if (fs::is_directory(status)) throw std::runtime_error("cannot write " + path + ": it is a folder");
+  if (fs::exists(status) && !fs::is_regular_file(status)) {
+    writeOrFail(target, text, path);
+    return;
   }
-  std::filesystem::rename(temp, target);
+  const fs::path temp = target.string() + ".tmp" + std::to_string(::getpid());
+  try {
+    writeOrFail(temp, text, path);
+    fs::rename(temp, target);
+  } catch (...) {
+    fs::remove(temp, error);
+    throw;
+  }
 }
 
 }  // namespace unpile

@@ -11,6 +11,8 @@
 #include <numbers>
 #include <set>
 #include <sstream>
+#include <sys/stat.h>
+#include <thread>
 #include <unistd.h>
 
 namespace unpile {
@@ -526,6 +528,57 @@ TEST(SceneWriter, WriteJsonReplacesTheFileWhole) {
   EXPECT_ANY_THROW(writeJson(value, (dir / "missing_dir" / "x.json").string()));
   EXPECT_FALSE(std::filesystem::exists(dir / "missing_dir"));
   std::filesystem::remove_all(dir);
+}
+
+std::string slurpFile(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// A symbolic link is written through: the link stays, its target gets the text.
+TEST(SceneWriter, WritesThroughSymbolicLinks) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("unpile_io_link_" + std::to_string(::getpid()));
+  fs::create_directories(dir / "real");
+  fs::create_symlink("real/out.json", dir / "link.json");  // relative, and dangling until written
+  writeText("first\n", (dir / "link.json").string());
+  EXPECT_TRUE(fs::is_symlink(fs::symlink_status(dir / "link.json")));
+  EXPECT_EQ(slurpFile(dir / "real" / "out.json"), "first\n");
+  writeText("second\n", (dir / "link.json").string());
+  EXPECT_TRUE(fs::is_symlink(fs::symlink_status(dir / "link.json")));
+  EXPECT_EQ(slurpFile(dir / "real" / "out.json"), "second\n");
+  fs::remove_all(dir);
+}
+
+// A FIFO is written into, not replaced by a regular file.
+TEST(SceneWriter, WritesIntoAFifo) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("unpile_io_fifo_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const fs::path fifo = dir / "pipe";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  std::string received;
+  std::thread reader([&] { received = slurpFile(fifo); });
+  writeText("through the pipe\n", fifo.string());
+  reader.join();
+  EXPECT_EQ(received, "through the pipe\n");
+  EXPECT_TRUE(fs::is_fifo(fs::symlink_status(fifo)));
+  fs::remove_all(dir);
+}
+
+// A folder is refused before anything is written, and no temporary is left.
+TEST(SceneWriter, RefusesAFolderAndLeavesNothingBehind) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("unpile_io_folder_" + std::to_string(::getpid()));
+  fs::create_directories(dir / "taken");
+  EXPECT_THROW(writeText("x", (dir / "taken").string()), std::runtime_error);
+  std::vector<std::string> names;
+  for (const auto& entry : fs::directory_iterator(dir)) names.push_back(entry.path().filename().string());
+  EXPECT_EQ(names, std::vector<std::string>{"taken"});
+  EXPECT_TRUE(fs::is_empty(dir / "taken"));
+  fs::remove_all(dir);
 }
 
 }  // namespace
