@@ -39,4 +39,14 @@ CLI::Validator between(double low, double high) {
                      "from " + show(low) + " to " + show(high), "[" + show(low) + ", " + show(high) + "]");
 }
 
+CLI::Validator seedValue() {
+  return CLI::Validator(
+      [](std::string& input) -> std::string {
+        const bool digits = !input.empty() && input.find_first_not_of("0123456789") == std::string::npos;
+        const bool fits = digits && (input.size() < 20 || (input.size() == 20 && input <= "18446744073709551615"));
+        return fits ? std::string() : "'" + input + "' must be an integer from 0 to 18446744073709551615";
+      },
+      "SEED");
+}
+
 }  // namespace unpile::cli

@@ -9,5 +9,6 @@ namespace unpile::cli {
 CLI::Validator nonNegative();                     // >= 0
 CLI::Validator positive();                        // > 0
 CLI::Validator between(double low, double high);  // low <= value <= high
+CLI::Validator seedValue();                       // 0 to 2^64 - 1, no sign: CLI11 would wrap "-1"
 
 }  // namespace unpile::cli

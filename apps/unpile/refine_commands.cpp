@@ -98,7 +98,7 @@ Action addPerturb(CLI::App& app) {
       ->check(nonNegative());
   app.add_option("--sigma-r", options->sigma_rotation_deg, "std. dev. of each Euler angle, degrees")
       ->check(nonNegative());
-  app.add_option("--seed", options->seed, "random seed");
+  app.add_option("--seed", options->seed, "random seed")->check(seedValue());
   return [=] {
     const SceneDocument doc = loadScene(*scene);
     writeJson(sceneJson(doc, perturb(doc.scene, *options)), *out);

@@ -3,6 +3,7 @@
 #include "option_checks.hpp"
 
 #include <unpile/core/error.hpp>
+#include <unpile/io/limits.hpp>
 #include <unpile/io/scene_io.hpp>
 #include <unpile/report/scan_report.hpp>
 #include <unpile/scene/container.hpp>
@@ -90,15 +91,17 @@ Action addScan(CLI::App& app) {
   app.add_option("--report", a->report, "write the JSON report here instead of stdout");
   app.add_option("--scene-out", a->scene_out, "also write the scene with its \"cloud\" field set to --out");
   app.add_flag("--ascii", a->ascii, "ASCII cloud (default binary)");
-  app.add_option("--seed", a->seed, "seed of the range noise and dropout");
+  app.add_option("--seed", a->seed, "seed of the range noise and dropout")->check(seedValue());
   app.add_flag("--no-noise", a->no_noise, "exact ranges");
   app.add_flag("--no-dropout", a->no_dropout, "every ray that hits within range returns");
   app.add_option("--distance", a->station.distance, "sensor distance outside the container door, m");
   app.add_option("--height", a->station.height, "sensor height above the container floor, m (by default mid height)");
   app.add_option("--position", a->position, "sensor position X Y Z in the scene's frame (overrides --distance, --height)")
-      ->expected(3);
+      ->expected(3)
+      ->check(between(-kMaxCoordinate, kMaxCoordinate));
   app.add_option("--look-at", a->look_at, "point X Y Z the sensor looks at (default: straight into the container, +x)")
-      ->expected(3);
+      ->expected(3)
+      ->check(between(-kMaxCoordinate, kMaxCoordinate));
   app.add_option("--projection", a->projection, "pinhole (camera) or tilting (nodding line scanner)")
       ->check(CLI::IsMember({"pinhole", "tilting"}));
   app.add_option("--fov", a->fov, "field of view H V, degrees")->expected(2);

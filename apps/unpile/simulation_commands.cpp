@@ -18,6 +18,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <memory>
 
 namespace unpile::cli {
@@ -216,7 +217,7 @@ Action addGenerate(CLI::App& app) {
   app.add_option("--objects", *objects,
                  "objects per pile; with --count also a list N1,N2,... (cycled by seed) or MIN:MAX "
                  "(drawn from the seed)");
-  app.add_option("--seed", opts->seed, "random seed; with --count the first seed");
+  app.add_option("--seed", opts->seed, "random seed; with --count the first seed")->check(seedValue());
   app.add_option("--container", *container, "iso20 (default; ISO 20-foot container), floor or pallet (EUR pallet)")
       ->check(CLI::IsMember({"iso20", "floor", "pallet"}));
   app.add_flag("--upright", opts->upright, "drop objects with a random yaw only (default: random orientation)");
@@ -249,7 +250,7 @@ Action addGenerate(CLI::App& app) {
   app.add_option("--out", *out, "write the pile here instead of stdout");
   app.add_option("--count", *count,
                  "dataset: this many piles per kind, seeds --seed, --seed + 1, ... (default: one pile)")
-      ->check(positive())
+      ->check(between(1, kMaxDatasetSeeds))
       ->default_str("");  // 0 stands for "no dataset", not a count to show
   app.add_option("--seed-range", *seed_range, "dataset: the seeds A, ..., B-1 (A:B; instead of --seed/--count)");
   app.add_option("--out-dir", *out_dir, "dataset: folder for the piles and index.json");
@@ -325,11 +326,17 @@ Action addGenerate(CLI::App& app) {
         const std::string a = seed_range->substr(0, colon), b = seed_range->substr(colon + 1);
         d.first_seed = std::stoull(a, &used_a);
         d.end_seed = std::stoull(b, &used_b);
-        if (used_a != a.size() || used_b != b.size() || d.end_seed <= d.first_seed) throw std::invalid_argument("");
+        if (a.empty() || b.empty() || a[0] == '-' || b[0] == '-' || used_a != a.size() || used_b != b.size() ||
+            d.end_seed <= d.first_seed)
+          throw std::invalid_argument("");
       } catch (const std::exception&) {
         badOption("--seed-range", "expected A:B with A < B, got '" + *seed_range + "'");
       }
+      if (d.end_seed - d.first_seed > static_cast<std::uint64_t>(kMaxDatasetSeeds))
+        badOption("--seed-range", "at most " + std::to_string(kMaxDatasetSeeds) + " seeds, got '" + *seed_range + "'");
     } else {
+      if (*count > 0 && o.seed > std::numeric_limits<std::uint64_t>::max() - static_cast<std::uint64_t>(*count))
+        badOption("--seed", "with --count " + std::to_string(*count) + " the last seed would pass 2^64 - 1");
       d.first_seed = o.seed;
       d.end_seed = o.seed + static_cast<std::uint64_t>(*count > 0 ? *count : 1);
     }

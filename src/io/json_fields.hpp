@@ -3,6 +3,7 @@
 // naming the file, the object and the field's path.
 #include <unpile/core/error.hpp>
 #include <unpile/core/types.hpp>
+#include <unpile/io/limits.hpp>
 
 #include <nlohmann/json.hpp>
 
@@ -10,14 +11,6 @@
 #include <string>
 
 namespace unpile::io {
-
-// The ranges the geometry, the LPs and the physics are built for (docs/format.md,
-// "Limits"): beyond them CLP and Bullet lose their precision or abort.
-inline constexpr double kMinExtent = 1e-6, kMaxExtent = 1e3;  // m: sizes, radii, heights, vertex coordinates
-inline constexpr double kMaxCoordinate = 1e6;                 // m: |position| components
-inline constexpr double kMinMass = 1e-3, kMaxMass = 1e5;       // kg
-inline constexpr double kMaxFriction = 10.0;
-inline constexpr int kMaxNesting = 256;                       // levels of JSON arrays and objects
 
 // `text` with control characters escaped, so that an error message stays one line
 // whatever strings the file holds (ids, type names, file names).

@@ -27,7 +27,7 @@ struct Defaults {
 
 double mass(const FieldContext& ctx, const json& value, const std::string& field) {
   ctx.positive(value, field);
-  return ctx.within(value, field, io::kMinMass, io::kMaxMass, "kg");
+  return ctx.within(value, field, kMinMass, kMaxMass, "kg");
 }
 
 void readMass(const FieldContext& ctx, const json& value, double& min, double& max) {
@@ -44,7 +44,7 @@ void readMass(const FieldContext& ctx, const json& value, double& min, double& m
 double readFriction(const FieldContext& ctx, const json& value) {
   const double mu = ctx.number(value, "friction");
   if (mu < 0.0) ctx.fail("friction", "must not be negative");
-  return ctx.within(value, "friction", 0.0, io::kMaxFriction, "");
+  return ctx.within(value, "friction", 0.0, kMaxFriction, "");
 }
 
 int readSegments(const FieldContext& ctx, const json& shape) {
@@ -103,7 +103,7 @@ ConvexPolyhedron readConvexPart(const FieldContext& ctx, const json& shape, cons
         const std::string field = "vertices[" + std::to_string(i) + "]";
         points.push_back(ctx.vec3(list[i], field));
         for (int j = 0; j < 3; ++j)
-          ctx.within(list[i][j], field + "[" + std::to_string(j) + "]", -io::kMaxExtent, io::kMaxExtent, "m");
+          ctx.within(list[i][j], field + "[" + std::to_string(j) + "]", -kMaxExtent, kMaxExtent, "m");
       }
       if (points.size() < 4) ctx.fail("vertices", "fewer than 4 vertices");
       return ConvexPolyhedron::hull(points);
@@ -302,7 +302,7 @@ bool nestedTooDeep(const std::string& text) {
     } else if (c == '"') {
       in_string = true;
     } else if (c == '[' || c == '{') {
-      if (++depth > io::kMaxNesting) return true;
+      if (++depth > kMaxNesting) return true;
     } else if (c == ']' || c == '}') {
       --depth;
     }
@@ -313,7 +313,7 @@ bool nestedTooDeep(const std::string& text) {
 json parseText(const std::string& text, const std::string& name) {
   if (nestedTooDeep(text))
     throw InputError(oneLine(name), "", "",
-                     "unreadable JSON: nested deeper than " + std::to_string(io::kMaxNesting) + " levels");
+                     "unreadable JSON: nested deeper than " + std::to_string(kMaxNesting) + " levels");
   try {
     return json::parse(text);
   } catch (const json::out_of_range&) {

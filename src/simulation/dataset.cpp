@@ -33,6 +33,8 @@ PileSizes parsePileSizes(const std::string& text) {
     }
     if (used == 0 || used != s.size() || v < 1)
       throw std::invalid_argument("--objects: expected N, N1,N2,... or MIN:MAX with positive integers, got '" + text + "'");
+    if (v > kMaxPileObjects)
+      throw std::invalid_argument("--objects: at most " + std::to_string(kMaxPileObjects) + " per pile, got '" + text + "'");
     return v;
   };
   PileSizes sizes;

@@ -456,7 +456,8 @@ class Generator {
 }  // namespace
 
 void validate(const GenerateOptions& o) {
-  check(o.objects >= 1 && o.objects <= 10000, "--objects", "must be between 1 and 10000");
+  check(o.objects >= 1 && o.objects <= kMaxPileObjects, "--objects",
+        "must be between 1 and " + std::to_string(kMaxPileObjects));
   checkInterval(o.box_side, "--box-side", true);
   checkInterval(o.cylinder_radius, "--cylinder-radius", true);
   checkInterval(o.cylinder_height, "--cylinder-height", true);

@@ -59,7 +59,13 @@ TEST_F(Cli, OutOfRangeNumbersAreSaidInPlainWords) {
       {"oracle " + s + " --duration -0.5", "--duration: -0.5 must be > 0"},
       {"agree " + s + " --max-listed -1", "--max-listed: -1 must be >= 0"},
       {"generate --threads -1", "--threads: -1 must be >= 0"},
-      {"generate --count 0", "--count: 0 must be > 0"},
+      {"generate --count 0", "--count: 0 must be from 1 to 1e+06"},
+      {"generate --count 1000000000000", "--count: 1000000000000 must be from 1 to 1e+06"},  // was: GBs, then bad_alloc
+      {"generate --seed -1", "--seed: '-1' must be an integer from 0 to 18446744073709551615"},  // was: 2^64 - 1
+      {"perturb " + s + " --seed 18446744073709551616",
+       "--seed: '18446744073709551616' must be an integer from 0 to 18446744073709551615"},
+      {"scan " + s + " --position nan 0 0", "--position: nan must be from -1e+06 to 1e+06"},  // was: Embree abort
+      {"scan " + s + " --look-at 1e40 0 0", "--look-at: 1e40 must be from -1e+06 to 1e+06"},
       {"refine " + s + " --max-nodes 0", "--max-nodes: 0 must be > 0"},
       {"perturb " + s + " --sigma-t -1", "--sigma-t: -1 must be >= 0"},
       {"scan " + s + " --threads -1", "--threads: -1 must be >= 0"},
@@ -70,6 +76,18 @@ TEST_F(Cli, OutOfRangeNumbersAreSaidInPlainWords) {
     expectUsageLine(run(c.args + " --out X.json"), "unpile: " + c.message + " (see unpile --help)");
     EXPECT_TRUE(files().empty());
   }
+}
+
+// Options whose bad values could only be seen together, or late: exit 2, nothing written.
+TEST_F(Cli, DatasetBoundsAreBadInputNotFailures) {
+  expectUsageLine(run("generate --objects 10001 --out X.json"), "unpile: --objects: at most 10000 per pile, got '10001'");
+  expectUsageLine(run("generate --count 3 --seed 18446744073709551615 --out-dir set"),
+                  "unpile: field '--seed': with --count 3 the last seed would pass 2^64 - 1");
+  expectUsageLine(run("generate --seed-range -1:5 --out-dir set"),
+                  "unpile: field '--seed-range': expected A:B with A < B, got '-1:5'");
+  expectUsageLine(run("generate --seed-range 0:2000000 --out-dir set"),
+                  "unpile: field '--seed-range': at most 1000000 seeds, got '0:2000000'");
+  EXPECT_TRUE(files().empty());
 }
 
 TEST_F(Cli, OracleFormatWithoutAgreeIsAnError) {

@@ -53,6 +53,10 @@ struct EuroPallet {
   static constexpr double kLength = 1.2, kWidth = 0.8, kHeight = 0.144;
 };
 
+// Limits that keep a run bounded in time and memory (docs/format.md, "Limits").
+inline constexpr int kMaxPileObjects = 10000;
+inline constexpr long kMaxDatasetSeeds = 1000000;  // seeds of one dataset run, per kind
+
 struct GenerateOptions {
   PileKind kind = PileKind::kBox;
   int objects = 20;
