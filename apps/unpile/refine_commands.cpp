@@ -71,8 +71,8 @@ Action addRefine(CLI::App& app) {
     nlohmann::json refined = sceneJson(doc, applyTranslations(doc.scene, result.translations));
     refined["refinement"] = refinementJson(result);
     if (*summary) {
+      if (!out->empty()) writeJson(refined, *out);  // first: a failing --out prints no summary
       std::cout << refineSummary(doc, result);
-      if (!out->empty()) writeJson(refined, *out);
     } else {
       writeJson(refined, *out);
     }

@@ -144,6 +144,7 @@ Action addScan(CLI::App& app) {
     }
     if (!a->scene_out.empty() && a->out.empty()) optionError("--scene-out", "needs --out, the cloud it refers to");
 
+    for (const std::string& output : {a->out, a->scene_out, a->report}) checkWritable(output);
     const SceneDocument doc = loadScene(a->scene);
     if (!a->position.empty()) a->station.position = Vec3(a->position[0], a->position[1], a->position[2]);
     if (!a->look_at.empty()) a->station.look_at = Vec3(a->look_at[0], a->look_at[1], a->look_at[2]);

@@ -115,6 +115,18 @@ void writeOrFail(const fs::path& file, const std::string& text, const std::strin
 
 }  // namespace
 
+void checkWritable(const std::string& path) {
+  if (path.empty() || path == "-") return;
+  const fs::path target = throughLinks(path);
+  std::error_code error;
+  if (fs::is_directory(fs::status(target, error))) throw std::runtime_error("cannot write " + path + ": it is a folder");
+  const fs::path folder = target.has_parent_path() ? target.parent_path() : fs::path(".");
+  if (!fs::is_directory(fs::status(folder, error)))
+    throw std::runtime_error("cannot write " + path + ": no folder " + folder.string());
+  if (::access(fs::exists(target, error) ? target.c_str() : folder.c_str(), W_OK) != 0)
+    throw std::runtime_error("cannot write " + path + ": permission denied");
+}
+
 void writeText(const std::string& text, const std::string& path) {
   if (path.empty() || path == "-") {
     std::cout << text << std::flush;

@@ -88,6 +88,18 @@ void expectTableMatchesJson(const std::string& table, const json& plan) {
   }
 }
 
+// With --summary the scene goes to --out first, so a failing --out prints no summary.
+TEST_F(Cli, RefineSummaryAfterTheSceneIsWritten) {
+  const Result failed = run("refine " + data("analysis/stack3.json") + " --summary --out nodir/x.json");
+  EXPECT_EQ(failed.status, 1);
+  EXPECT_EQ(failed.out, "");
+  EXPECT_TRUE(files().empty());
+  const Result done = run("refine " + data("analysis/stack3.json") + " --summary --out x.json");
+  ASSERT_EQ(done.status, 0) << done.err;
+  EXPECT_NE(done.out.find("refine ("), std::string::npos) << done.out;
+  EXPECT_EQ(files(), std::vector<std::string>{"x.json"});
+}
+
 TEST_F(Cli, PlanTableListsTheStepsAndTheOutcome) {
   // A plain stack, a lever that needs a second arm, and a pile that cannot stand.
   ASSERT_EQ(run("refine " + example("boxes20_noisy.json") + " --out noisy_refined.json").status, 0);

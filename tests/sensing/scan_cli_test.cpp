@@ -129,6 +129,17 @@ TEST_F(ScanCli, BadInputExitsTwoAndWritesNothing) {
   EXPECT_FALSE(fs::exists(dir("never.xyz")));
 }
 
+// An output that cannot be written fails the command (exit 1) before any other is
+// written: no cloud without its report.
+TEST_F(ScanCli, UnwritableReportLeavesNoCloudBehind) {
+  const fs::path scene = write("pile.json", pile());
+  EXPECT_EQ(run(scene.string() + " --out " + dir("cloud.pcd") + " --report " + dir("nodir/r.json")), 1);
+  EXPECT_NE(slurp(dir_ / "err.txt").find("no folder"), std::string::npos) << slurp(dir_ / "err.txt");
+  EXPECT_EQ(run(scene.string() + " --out " + dir("cloud.pcd") + " --scene-out " + dir_.string()), 1);
+  EXPECT_NE(slurp(dir_ / "err.txt").find("it is a folder"), std::string::npos) << slurp(dir_ / "err.txt");
+  EXPECT_FALSE(fs::exists(dir("cloud.pcd")));
+}
+
 TEST_F(ScanCli, YUpSceneGivesTheSameCloudRotated) {
   const fs::path z = write("z.json", pile(false)), y = write("y.json", pile(true));
   ASSERT_EQ(run(z.string() + " --sensor fotonic-b70 --out " + dir("z.pcd")), 0) << slurp(dir_ / "err.txt");

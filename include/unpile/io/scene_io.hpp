@@ -45,5 +45,9 @@ Vec3 toFileFrame(const SceneDocument& doc, const Vec3& v_I);
 // all: the text goes to a temporary file beside it that is then renamed.
 void writeJson(const nlohmann::json& json, const std::string& path);
 void writeText(const std::string& text, const std::string& path);
+// Throws std::runtime_error when `path` could not be written (no such folder, a
+// folder, no permission): commands with several outputs check them all before
+// writing the first, so a failure leaves none behind.
+void checkWritable(const std::string& path);
 
 }  // namespace unpile
