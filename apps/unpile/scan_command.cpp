@@ -43,10 +43,8 @@ SensorModel buildSensor(const ScanArgs& a) {
   SensorModel s;
   try {
     s = sensorModel(a.sensor);
-  } catch (const std::invalid_argument&) {
-    std::string names;
-    for (const std::string& n : sensorNames()) names += (names.empty() ? "" : ", ") + n;
-    optionError("--sensor", "unknown sensor '" + a.sensor + "' (" + names + ")");
+  } catch (const std::invalid_argument& e) {
+    optionError("--sensor", e.what());
   }
   if (!a.projection.empty()) s.projection = a.projection == "tilting" ? Projection::tilting : Projection::pinhole;
   if (!a.fov.empty()) {
@@ -59,10 +57,7 @@ SensorModel buildSensor(const ScanArgs& a) {
     s.cols = static_cast<int>(a.resolution[0]);
     s.rows = static_cast<int>(a.resolution[1]);
   }
-  if (a.resolution_scale) {
-    s.cols = std::max(1, static_cast<int>(std::lround(s.cols * *a.resolution_scale)));
-    s.rows = std::max(1, static_cast<int>(std::lround(s.rows * *a.resolution_scale)));
-  }
+  if (a.resolution_scale) scaleResolution(s, *a.resolution_scale);
   if (a.max_range) s.max_range = *a.max_range;
   if (a.min_range) s.min_range = *a.min_range;
   if (!a.noise.empty()) {

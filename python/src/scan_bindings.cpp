@@ -38,15 +38,12 @@ SensorModel sensorOf(const std::string& name, std::optional<double> resolution_s
   SensorModel s;
   try {
     s = sensorModel(name);
-  } catch (const std::invalid_argument&) {
-    std::string names;
-    for (const std::string& n : sensorNames()) names += (names.empty() ? "" : ", ") + n;
-    badOption("scan", "sensor", "unknown sensor '" + name + "' (" + names + ")");
+  } catch (const std::invalid_argument& e) {
+    badOption("scan", "sensor", e.what());
   }
   if (resolution_scale) {
     if (!(*resolution_scale > 0.0)) badOption("scan", "resolution_scale", "must be positive");
-    s.cols = std::max(1, static_cast<int>(std::lround(s.cols * *resolution_scale)));
-    s.rows = std::max(1, static_cast<int>(std::lround(s.rows * *resolution_scale)));
+    scaleResolution(s, *resolution_scale);
   }
   return s;
 }

@@ -172,7 +172,14 @@ SensorModel sensorModel(const std::string& name) {
   }
   for (const SensorModel& s : sensors())
     if (s.name == name) return s;
-  throw std::invalid_argument("unknown sensor '" + name + "'");
+  std::string names;
+  for (const std::string& n : sensorNames()) names += (names.empty() ? "" : ", ") + n;
+  throw std::invalid_argument("unknown sensor '" + name + "' (" + names + ")");
+}
+
+void scaleResolution(SensorModel& sensor, double factor) {
+  sensor.cols = std::max(1, static_cast<int>(std::lround(sensor.cols * factor)));
+  sensor.rows = std::max(1, static_cast<int>(std::lround(sensor.rows * factor)));
 }
 
 const std::vector<std::string>& sensorNames() {

@@ -58,8 +58,10 @@ struct SensorModel {
 };
 
 // The named sensors: ideal, kinect, sr4000, fotonic-b70, lms200-tilt.
-// Throws std::invalid_argument for an unknown name.
+// Throws std::invalid_argument for an unknown name, listing the known ones.
 SensorModel sensorModel(const std::string& name);
 const std::vector<std::string>& sensorNames();
+// Columns and rows times `factor` (> 0), at least one of each.
+void scaleResolution(SensorModel& sensor, double factor);
 
 }  // namespace unpile
