@@ -34,25 +34,52 @@ std::string idList(const Scene& scene, const std::vector<int>& objects) {
   return s;
 }
 
-// The highest of `candidates` (original indices; dropped as they are tried) whose
-// removal still moves nothing from `rest`, a pile that stands.
-std::optional<int> takeStillSafe(const Scene& rest, const std::vector<int>& original, const AnalysisOptions& options,
-                                 const StaticsOptions& statics, std::vector<int>& candidates) {
-  if (candidates.empty()) return std::nullopt;
-  const std::vector<Contact> contacts = findContacts(rest, options.contacts);
-  EquilibriumSolver solver(rest, contacts, statics);
-  if (!solver.setReference(rest.movableObjects(), std::vector<char>(rest.objects.size(), 0))) return std::nullopt;
-  std::vector<int> local;
-  for (int c : candidates)
-    local.push_back(static_cast<int>(std::find(original.begin(), original.end(), c) - original.begin()));
-  while (!local.empty()) {
-    const int pick = highest(rest, local);
-    std::erase(local, pick);
-    std::erase(candidates, original[pick]);
-    if (fallingAfterRemoval(solver, rest, {pick}).empty()) return original[pick];
+// The safe objects of the last whole analysis of a pile that stood, not yet
+// taken (original indices), each checked again before it is taken with one
+// cascade on what is left instead of analysing every removal again. It works on
+// the whole scene with what was taken gone: nothing moved, so the contacts of
+// what is left are the scene's, and each step moves the solver's reference on by
+// a region around the object taken rather than solving the whole pile again.
+class StillSafe {
+ public:
+  StillSafe(const Scene& scene, const std::vector<Contact>& contacts, const StaticsOptions& statics,
+            const std::vector<char>& removed, std::vector<int> candidates)
+      : scene_(scene), solver_(scene, contacts, statics), candidates_(std::move(candidates)) {
+    if (!solver_.setReference(left(removed), removed)) candidates_.clear();
   }
-  return std::nullopt;
-}
+
+  // The highest candidate (dropped as they are tried) whose removal moves nothing.
+  std::optional<int> take(const std::vector<char>& removed) {
+    std::vector<int> gone;
+    for (int i = 0; i < static_cast<int>(removed.size()); ++i)
+      if (removed[i]) gone.push_back(i);
+    while (!candidates_.empty()) {
+      const int pick = highest(scene_, candidates_);
+      std::erase(candidates_, pick);
+      gone.push_back(pick);
+      if (fallingAfterRemoval(solver_, scene_, gone).empty()) {
+        std::vector<char> after = removed;
+        after[pick] = 1;
+        if (!solver_.advanceReference(left(after), after)) candidates_.clear();
+        return pick;
+      }
+      gone.pop_back();
+    }
+    return std::nullopt;
+  }
+
+ private:
+  std::vector<int> left(const std::vector<char>& removed) const {
+    std::vector<int> free;
+    for (int i : scene_.movableObjects())
+      if (!removed[i]) free.push_back(i);
+    return free;
+  }
+
+  const Scene& scene_;
+  EquilibriumSolver solver_;
+  std::vector<int> candidates_;
+};
 
 }  // namespace
 
@@ -73,10 +100,8 @@ Plan planByIndex(const Scene& scene, const AnalysisOptions& options) {
   std::vector<char> removed(scene.objects.size(), 0);
   StaticsOptions statics = options.support.statics;  // the model of the last analysis
   int in_hand = -1;  // held in place by the second arm (original index), until it can be taken
-  // The safe objects of the last whole analysis of a pile that stood, not yet
-  // taken (original indices). Each is checked again before it is taken, with one
-  // cascade on what is left instead of analysing every removal again.
-  std::vector<int> still_safe;
+  const std::vector<Contact> contacts = findContacts(scene, options.contacts);
+  std::optional<StillSafe> still_safe;
   while (true) {
     std::vector<int> original;
     const Scene rest = remaining(scene, removed, original);
@@ -120,16 +145,13 @@ Plan planByIndex(const Scene& scene, const AnalysisOptions& options) {
         step.cost = static_cast<int>(fallingAfterRemoval(solver, rest, {pick}).size());  // without the second arm
         step.hold = in_hand;
       }
-    } else if (const std::optional<int> next = takeStillSafe(rest, original, options, statics, still_safe)) {
+    } else if (const std::optional<int> next = still_safe ? still_safe->take(removed) : std::nullopt) {
       step.object = *next;
     } else {
       const SceneAnalysis analysis = analyzeScene(rest, options);
       const Decision& decision = analysis.decision;
       statics.side_friction = analysis.support.side_friction;
-      still_safe.clear();  // what is left of the previous analysis' list (a reference that failed) is stale
-      if (analysis.support.equilibrium)
-        for (const ObjectDecision& o : decision.objects)
-          if (o.safe()) still_safe.push_back(original[o.object]);
+      still_safe.reset();  // what is left of the previous analysis' list (a reference that failed) is stale
       if (decision.safest.empty()) {
         plan.outcome = PlanOutcome::kCannotStand;
         plan.note = "what is left cannot stand as given (" + idList(rest, analysis.support.unstable) +
@@ -138,7 +160,14 @@ Plan planByIndex(const Scene& scene, const AnalysisOptions& options) {
       }
       if (analysis.support.supports[decision.safest.front()].empty()) {
         step.object = original[highest(rest, decision.safest)];
-        std::erase(still_safe, step.object);
+        if (analysis.support.equilibrium) {
+          std::vector<int> others;
+          for (const ObjectDecision& o : decision.objects)
+            if (o.safe() && original[o.object] != step.object) others.push_back(original[o.object]);
+          std::vector<char> after = removed;
+          after[step.object] = 1;
+          still_safe.emplace(scene, contacts, statics, after, std::move(others));
+        }
       } else {
         // Nothing is free: find a removal that is safe while a second arm holds
         // one of the objects it supports.

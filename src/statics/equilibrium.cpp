@@ -241,6 +241,13 @@ bool EquilibriumSolver::setReference(const std::vector<int>& free, const std::ve
   reference->removed = removed;
   reference->on_a.assign(contacts_.size(), Reference::Wrench::Zero());
   reference->on_b.assign(contacts_.size(), Reference::Wrench::Zero());
+  addContactWrenches(lp, x, *reference);
+  reference_ = std::move(reference);
+  return true;
+}
+
+// Adds the wrench that each contact of `lp` puts on its two objects in solution x.
+void EquilibriumSolver::addContactWrenches(const Lp& lp, const std::vector<double>& x, Reference& reference) const {
   for (size_t k = 0; k < contacts_.size(); ++k) {
     if (lp.first_column[k] < 0) continue;
     const Contact& c = contacts_[k];
@@ -249,14 +256,12 @@ bool EquilibriumSolver::setReference(const std::vector<int>& free, const std::ve
     for (const Vec3& p : c.points)
       for (const Vec3& g : generators_[k]) {
         const Vec3 f = x[col++] * g;
-        reference->on_a[k].head<3>() += f;
-        reference->on_a[k].tail<3>() += (p - com_a).cross(f);
-        reference->on_b[k].head<3>() -= f;
-        reference->on_b[k].tail<3>() -= (p - com_b).cross(f);
+        reference.on_a[k].head<3>() += f;
+        reference.on_a[k].tail<3>() += (p - com_a).cross(f);
+        reference.on_b[k].head<3>() -= f;
+        reference.on_b[k].tail<3>() -= (p - com_b).cross(f);
       }
   }
-  reference_ = std::move(reference);
-  return true;
 }
 
 // Components smaller than this are solved whole: a region's two LPs would cost more.
@@ -340,6 +345,40 @@ std::optional<bool> EquilibriumSolver::regionalCanStand(const std::vector<int>& 
     if (countedSolve(build(members, removed, false), memo_->regional, nullptr) != 0) return false;
   }
   return std::nullopt;  // the whole component: the query's own LP
+}
+
+bool EquilibriumSolver::advanceReference(const std::vector<int>& free, const std::vector<char>& removed) {
+  if (!reference_ || !options_.regional_certificates) return setReference(free, removed);
+  {
+    const std::lock_guard<std::mutex> lock(memo_->mutex);
+    memo_->failures.clear();  // the nearest failures depend on the reference
+  }
+  Region region(*this, free, removed);
+  std::optional<Lp> lp;  // none when nothing is disturbed: the reference balances every body still
+  std::vector<double> x;
+  for (; !region.empty() && !region.whole(); region.grow()) {
+    const std::vector<char> boundary = region.boundary();
+    Lp candidate = build(region.members(), removed, false, &boundary);
+    if (countedSolve(candidate, memo_->regional, &x) == 0) {
+      lp = std::move(candidate);
+      break;
+    }
+  }
+  if (!lp && !region.empty()) return setReference(free, removed);
+  auto reference = std::make_shared<Reference>(*reference_);
+  reference->free.assign(scene_.objects.size(), 0);
+  for (int body : free) reference->free[body] = 1;
+  reference->removed = removed;
+  for (size_t k = 0; k < contacts_.size(); ++k) {
+    const Contact& c = contacts_[k];
+    if (removed[c.a] || removed[c.b] || (lp && lp->first_column[k] >= 0)) {
+      reference->on_a[k].setZero();
+      reference->on_b[k].setZero();
+    }
+  }
+  if (lp) addContactWrenches(*lp, x, *reference);
+  reference_ = std::move(reference);
+  return true;
 }
 
 // The least-residual failures of the first region (in the certificates' order of

@@ -234,6 +234,22 @@ TEST(Plan, TerminatesAndIsDeterministicOnEveryTestScene) {
   EXPECT_GE(scenes, 10);
 }
 
+// Physics-settled piles (tests/data/settled): the plan, whose steps move the
+// solver's reference on by a region around each object taken, is the plan of the
+// plain statics (every joint check one LP, no reference), step by step.
+TEST(Plan, SettledPilesGiveThePlanOfThePlainStatics) {
+  for (const char* name : {"box50.json", "mix50.json"}) {
+    SCOPED_TRACE(name);
+    const Scene scene = readScene(std::string(UNPILE_TEST_DATA) + "/settled/" + name).scene;
+    AnalysisOptions plain;
+    plain.support.statics.regional_certificates = false;
+    const Plan plan = planUnloading(scene);
+    expectWellFormed(scene, plan);
+    EXPECT_GE(plan.steps.size(), 10u);
+    expectSame(plan, planUnloading(scene, plain));
+  }
+}
+
 // A scene that cannot stand as given: every object is touching the ones that
 // cannot, so none is called safe, and the plan stops at once and says why.
 TEST(Plan, StopsOnSceneNotAtRest) {

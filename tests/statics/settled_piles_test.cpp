@@ -97,6 +97,54 @@ TEST(SettledPiles, EachRemovalVerdictMatchesTheWholeLp) {
   }
 }
 
+// A plan's step: the reference moved on past a removal that moves nothing (by
+// a region, not the whole LP) still gives the plain verdict for every further
+// removal. A wrong reference would make "stands" certificates lie.
+TEST(SettledPiles, AdvancedReferenceGivesThePlainVerdicts) {
+  for (const char* name : kPiles) {
+    SCOPED_TRACE(name);
+    const Scene scene = settledPile(name);
+    const std::vector<Contact> contacts = findContacts(scene);
+    StaticsOptions side;
+    side.side_friction = true;
+    StaticsOptions plain_options = side;
+    plain_options.regional_certificates = false;
+    EquilibriumSolver regional(scene, contacts, side);
+    const EquilibriumSolver plain(scene, contacts, plain_options);
+    const int n = static_cast<int>(scene.objects.size());
+    const std::vector<int> movable = scene.movableObjects();
+    if (!regional.setReference(movable, std::vector<char>(n, 0))) continue;
+    auto without = [&](const std::vector<char>& removed) {
+      std::vector<int> rest;
+      for (int i : movable)
+        if (!removed[i]) rest.push_back(i);
+      return rest;
+    };
+    std::vector<char> taken(n, 0);
+    int steps = 0;
+    for (int z : movable) {  // take three removals that move nothing, one after the other
+      std::vector<char> removed = taken;
+      removed[z] = 1;
+      if (steps == 3 || !plain.canStand(without(removed), removed)) continue;
+      taken = removed;
+      ASSERT_TRUE(regional.advanceReference(without(taken), taken));
+      ++steps;
+    }
+    EXPECT_EQ(steps, 3);
+    EXPECT_LT(regional.lpCounts().plain, 1 + steps) << "some step should have moved on by a region";
+    int falls = 0;
+    for (int z : movable) {
+      if (taken[z]) continue;
+      std::vector<char> removed = taken;
+      removed[z] = 1;
+      const bool stands = plain.canStand(without(removed), removed);
+      EXPECT_EQ(regional.canStand(without(removed), removed), stands) << "without " << scene.objects[z].id;
+      falls += !stands;
+    }
+    EXPECT_GT(falls, 0);
+  }
+}
+
 // Two copies of a pile, 20 m apart: each object's answers are those of the pile
 // alone. Nothing done about one part changes the other.
 TEST(SettledPiles, UnconnectedPartsDoNotChangeEachOther) {

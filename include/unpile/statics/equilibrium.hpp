@@ -107,6 +107,13 @@ class EquilibriumSolver {
   // stand. Not thread-safe: call it before querying from several threads.
   bool setReference(const std::vector<int>& free, const std::vector<char>& removed);
 
+  // The reference moved on to `free` with `removed` gone, where `removed` only
+  // adds to the reference's and the rest is known to stand (a plan's step): the
+  // forces of a region around what is gone, from the first region that stands
+  // with its boundary at the reference forces, the reference's beyond it; the
+  // whole LP only when no region does. Returns whether they stand.
+  bool advanceReference(const std::vector<int>& free, const std::vector<char>& removed);
+
   // Contacts of each object (indices into the contact list).
   const std::vector<std::vector<int>>& contactsOf() const { return contacts_of_; }
   const std::vector<Contact>& contacts() const { return contacts_; }
@@ -127,6 +134,7 @@ class EquilibriumSolver {
   std::optional<std::vector<int>> nearestFailures(const std::vector<int>& bodies,
                                                   const std::vector<char>& removed) const;
   int countedSolve(const Lp& lp, std::atomic<long>& counter, std::vector<double>* solution) const;
+  void addContactWrenches(const Lp& lp, const std::vector<double>& x, Reference& reference) const;
 
   const Scene& scene_;
   std::vector<Contact> contacts_;
