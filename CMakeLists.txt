@@ -62,6 +62,7 @@ install(TARGETS unpile_core EXPORT unpileTargets)
 
 unpile_module(geometry
   SOURCES src/geometry/polyhedron.cpp src/geometry/shape.cpp src/geometry/sat.cpp src/geometry/broadphase.cpp
+          src/geometry/inertia.cpp
   PUBLIC unpile::core
   PRIVATE Qhull::qhull_r)
 
@@ -101,7 +102,7 @@ unpile_module(sensing
 
 # JSON reports and text summaries of refinement, analysis, plans and scans (CLI and Python share them).
 unpile_module(report
-  SOURCES src/report/reports.cpp src/report/scan_report.cpp
+  SOURCES src/report/reports.cpp src/report/scan_report.cpp src/report/support_graph.cpp
   PUBLIC unpile::decision unpile::io unpile::refine unpile::sensing)
 
 # Physics-settled piles, removal ground truth and agreement (Bullet, double build, margin 0).
@@ -111,12 +112,17 @@ unpile_module(simulation
   PUBLIC unpile::decision unpile::io
   PRIVATE PkgConfig::BULLET TBB::tbb)
 
+# Scenes out to MuJoCo (MJCF), ROS (URDF) and mesh tools (OBJ).
+unpile_module(exchange
+  SOURCES src/exchange/mjcf.cpp src/exchange/urdf.cpp src/exchange/obj.cpp
+  PUBLIC unpile::scene)
+
 # The whole library: unpile::unpile.
 add_library(unpile INTERFACE)
 add_library(unpile::unpile ALIAS unpile)
 target_link_libraries(unpile INTERFACE unpile::geometry unpile::scene unpile::io unpile::refine
                                        unpile::contacts unpile::statics unpile::decision unpile::report unpile::sensing
-                                       unpile::simulation)
+                                       unpile::simulation unpile::exchange)
 install(TARGETS unpile EXPORT unpileTargets)
 install(DIRECTORY include/unpile TYPE INCLUDE)
 install(FILES LICENSE README.md TYPE DOC)

@@ -12,7 +12,7 @@ function(unpile_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-foreach(module core geometry scene io refine cli contacts statics decision sensing simulation)
+foreach(module core geometry scene io refine cli contacts statics decision sensing simulation exchange)
   file(GLOB ${module}_sources CONFIGURE_DEPENDS ${module}/*_test.cpp)
 endforeach()
 # The parallel loop is private to the modules (src/core/parallel.hpp): its test reaches into src.
@@ -47,6 +47,13 @@ if(simulation_sources)
   unpile_test(simulation_tests SOURCES ${simulation_sources} LIBS unpile::simulation unpile::io)
 endif()
 
+# Exports read back by the tools they are for: MuJoCo, urdfdom (ROS), assimp.
+find_package(mujoco REQUIRED)
+find_package(urdfdom REQUIRED)
+find_package(assimp REQUIRED)
+unpile_test(exchange_tests SOURCES ${exchange_sources}
+            LIBS unpile::exchange unpile::io unpile::simulation mujoco::mujoco urdfdom::urdfdom_model assimp::assimp)
+
 # The installed package and the subproject build, as a user's project sees them.
 add_test(NAME package.installed_consumer
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package/consumer_test.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR}
@@ -58,3 +65,11 @@ set_tests_properties(package.installed_consumer package.subproject PROPERTIES TI
 # by Debian's python3-jsonschema (scripts/install-deps.sh).
 add_test(NAME schema.pytest COMMAND /usr/bin/python3 -m pytest -q ${CMAKE_CURRENT_SOURCE_DIR}/schema)
 set_tests_properties(schema.pytest PROPERTIES ENVIRONMENT "UNPILE_BINARY=$<TARGET_FILE:unpile_cli>;PYTHONDONTWRITEBYTECODE=1" TIMEOUT 300)
+
+# The viewer's page in Debian's headless Chromium (playwright-core from web/node_modules):
+# it renders, colours by cost where objects are drawn, clicks and the plan slider work.
+# Its screenshots are left in the build folder (view-screenshots/).
+add_test(NAME view.browser
+         COMMAND ${NODE_EXECUTABLE} ${PROJECT_SOURCE_DIR}/web/test/browser_test.mjs $<TARGET_FILE:unpile_cli>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/data/analysis/stack3.json ${CMAKE_BINARY_DIR}/view-screenshots)
+set_tests_properties(view.browser PROPERTIES TIMEOUT 180)

@@ -8,6 +8,7 @@
 #include <unpile/io/scene_io.hpp>
 #include <unpile/refine/refine.hpp>
 #include <unpile/report/reports.hpp>
+#include <unpile/report/support_graph.hpp>
 #include <unpile/simulation/verify.hpp>
 
 #include <iostream>
@@ -22,8 +23,10 @@ Action addAnalyze(CLI::App& app) {
   auto flags = std::make_shared<AnalysisFlags>();
   app.add_option("scene", *scene, "scene file, or - for stdin")->required();
   app.add_option("--out", *out, "write the report here instead of stdout");
-  app.add_option("--format", *format, "json (default) or table (objects grouped by cost, like thesis Table 5.5)")
-      ->check(CLI::IsMember({"json", "table"}));
+  app.add_option("--format", *format,
+                 "json (default), table (objects grouped by cost, like thesis Table 5.5) or dot (the support graph "
+                 "for Graphviz: dot -Tsvg)")
+      ->check(CLI::IsMember({"json", "table", "dot"}));
   auto verify = std::make_shared<int>(0);
   auto progress = std::make_shared<bool>(false);
   addAnalysisOptions(app, *flags);
@@ -46,6 +49,7 @@ Action addAnalyze(CLI::App& app) {
       verifyRemovals(doc.scene, analysis, v);
     }
     if (*format == "table") writeText(costTable(analysis), *out);
+    else if (*format == "dot") writeText(supportGraphDot(doc.scene, analysis), *out);
     else writeJson(analysisJson(doc, analysis), *out);
     return 0;
   };

@@ -15,6 +15,8 @@ using Action = std::function<int()>;
 
 // readScene, with the reader's warnings (likely misspelt fields) on stderr.
 SceneDocument loadScene(const std::string& path);
+// A JSON file that is not a scene (an analysis, plan, oracle or agree report); bad input exits 2.
+nlohmann::json readJsonReport(const std::string& path);
 
 Action addValidate(CLI::App& app);
 Action addRefine(CLI::App& app);
@@ -27,5 +29,7 @@ Action addGenerate(CLI::App& app);
 Action addOracle(CLI::App& app);
 Action addAgree(CLI::App& app);
 Action addScan(CLI::App& app);
+Action addView(CLI::App& app);
+Action addExport(CLI::App& app);
 
 }  // namespace unpile::cli

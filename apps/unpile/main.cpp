@@ -7,6 +7,7 @@
 #include <unpile/statics/equilibrium.hpp>
 
 #include <algorithm>
+#include <fstream>
 #include <iostream>
 #include <map>
 #include <string>
@@ -18,6 +19,14 @@ SceneDocument loadScene(const std::string& path) {
   SceneDocument doc = readScene(path);
   for (const std::string& warning : doc.warnings) std::cerr << "warning: " << warning << "\n";
   return doc;
+}
+
+nlohmann::json readJsonReport(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path, "", "", "cannot open the file");
+  nlohmann::json report = nlohmann::json::parse(in, nullptr, false);
+  if (report.is_discarded()) throw InputError(path, "", "", "unreadable JSON");
+  return report;
 }
 
 }  // namespace unpile::cli
@@ -53,6 +62,9 @@ int main(int argc, char** argv) {
       unpile::cli::addAgree);
   add("scan", "simulated range scan (kinect, sr4000, fotonic-b70, lms200-tilt, ideal, custom): point cloud, "
       "visible fraction of each object", unpile::cli::addScan);
+  add("export", "the scene for MuJoCo (MJCF), ROS (URDF) or mesh tools (OBJ)", unpile::cli::addExport);
+  add("view", "the pile in 3D as one HTML page: colours by removal cost, contacts, support arrows, the plan "
+      "step by step, the cloud", unpile::cli::addView);
 
   // The app takes no positional argument: the first that is not an option names the command.
   for (int k = 1; k < argc; ++k) {

@@ -130,15 +130,6 @@ std::vector<std::string> expandScenes(const std::vector<std::string>& inputs) {
   return scenes;
 }
 
-// A JSON file that is not a scene (an oracle or agree report); bad input exits 2.
-nlohmann::json readJsonReport(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path, "", "", "cannot open the file");
-  nlohmann::json report = nlohmann::json::parse(in, nullptr, false);
-  if (report.is_discarded()) throw InputError(path, "", "", "unreadable JSON");
-  return report;
-}
-
 // The oracle of a pile: read from `oracle_dir`/<pile>.oracle.json when it is
 // there, else simulated (and written there, when a folder is given).
 OracleResult oracleOf(const std::string& path, const SceneDocument& doc, const OracleOptions& oracle,

@@ -1,0 +1,66 @@
+// view: the pile, its analysis and its plan as one self-contained HTML page
+// (three.js bundled in at build time: web/, apps/unpile/CMakeLists.txt).
+#include "commands.hpp"
+#include "option_checks.hpp"
+#include "view_data.hpp"
+
+#include <unpile/core/error.hpp>
+#include <unpile/sensing/cloud_io.hpp>
+
+#include <algorithm>
+#include <filesystem>
+#include <memory>
+
+namespace unpile::cli {
+namespace {
+
+struct ViewArgs {
+  std::string scene, report, plan, out;
+  int cloud_points = 100000;
+};
+
+// The scene's "cloud" in unpile's frame, every k-th point so that at most `limit` are kept.
+Vec3List sceneCloud(const SceneDocument& doc, int limit) {
+  const auto field = doc.json.find("cloud");
+  if (field == doc.json.end() || field->is_null() || limit == 0) return {};
+  if (!field->is_string()) throw InputError(doc.name, "", "cloud", "expected a string (a PCD or PLY file)");
+  std::filesystem::path path = field->get<std::string>();
+  if (path.is_relative() && doc.name != "-") path = std::filesystem::path(doc.name).parent_path() / path;
+  if (!std::filesystem::is_regular_file(path)) throw InputError(doc.name, "", "cloud", "no such file: " + path.string());
+  std::vector<LabelledPoint> points;
+  try {
+    points = readCloud(path.string());
+  } catch (const std::exception& e) {
+    throw InputError(doc.name, "", "cloud", path.string() + ": " + e.what());
+  }
+  const std::size_t stride = (points.size() + limit - 1) / limit;
+  Vec3List out;
+  for (std::size_t k = 0; k < points.size(); k += std::max<std::size_t>(stride, 1))
+    out.push_back(doc.q_IS * Vec3(points[k].x, points[k].y, points[k].z));
+  return out;
+}
+
+}  // namespace
+
+Action addView(CLI::App& app) {
+  auto a = std::make_shared<ViewArgs>();
+  app.add_option("scene", a->scene, "scene file, or - for stdin")->required();
+  app.add_option("--report", a->report, "an analysis of the scene (unpile analyze): colours by cost, contacts, "
+                 "support arrows, the clicked object's supports");
+  app.add_option("--plan", a->plan, "an unloading plan of the scene (unpile plan): a slider removes its steps");
+  app.add_option("--out", a->out, "the HTML page (opens from file://, no network needed)")->required();
+  app.add_option("--cloud-points", a->cloud_points, "draw at most this many points of the scene's \"cloud\" "
+                 "(evenly thinned); 0 draws none")
+      ->check(between(0, 10000000));
+  return [a] {
+    checkWritable(a->out);
+    const SceneDocument doc = loadScene(a->scene);
+    std::optional<NamedJson> report, plan;
+    if (!a->report.empty()) report = NamedJson{a->report, readJsonReport(a->report)};
+    if (!a->plan.empty()) plan = NamedJson{a->plan, readJsonReport(a->plan)};
+    writeText(viewerHtml(viewData(doc, report, plan, sceneCloud(doc, a->cloud_points))), a->out);
+    return 0;
+  };
+}
+
+}  // namespace unpile::cli
