@@ -73,3 +73,7 @@ add_test(NAME view.browser
          COMMAND ${NODE_EXECUTABLE} ${PROJECT_SOURCE_DIR}/web/test/browser_test.mjs $<TARGET_FILE:unpile_cli>
                  ${CMAKE_CURRENT_SOURCE_DIR}/data/analysis/stack3.json ${CMAKE_BINARY_DIR}/view-screenshots)
 set_tests_properties(view.browser PROPERTIES TIMEOUT 180)
+
+# scripts/plot-figures.sh: docs/figures/ regenerated from the tables in docs/ (Debian's python3-matplotlib).
+add_test(NAME plots.pytest COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/plots)
+set_tests_properties(plots.pytest PROPERTIES ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1" TIMEOUT 300)
