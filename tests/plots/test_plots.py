@@ -8,14 +8,19 @@ import pathlib
 import subprocess
 import xml.etree.ElementTree as ET
 
+import pytest
+
 REPO = pathlib.Path(__file__).resolve().parents[2]
 FIGURES = ["agreement_by_size", "refine_table41", "analysis_fig512"]
 
 
-def regenerate(tmp_path):
-    subprocess.run([str(REPO / "scripts" / "plot-figures.sh"), str(tmp_path)], check=True, capture_output=True,
+@pytest.fixture(scope="module")
+def out(tmp_path_factory):
+    """The figures, regenerated once for all tests."""
+    folder = tmp_path_factory.mktemp("figures")
+    subprocess.run([str(REPO / "scripts" / "plot-figures.sh"), str(folder)], check=True, capture_output=True,
                    timeout=120)
-    return tmp_path
+    return folder
 
 
 def rows(path):
@@ -23,15 +28,13 @@ def rows(path):
         return list(csv.reader(f))
 
 
-def test_committed_figures_are_current(tmp_path):
-    out = regenerate(tmp_path)
+def test_committed_figures_are_current(out):
     for name in FIGURES:
         assert (out / f"{name}.csv").read_bytes() == (REPO / "docs" / "figures" / f"{name}.csv").read_bytes(), name
         assert (out / f"{name}.png").stat().st_size > 10000, name
 
 
-def test_tables_are_read_whole(tmp_path):
-    out = regenerate(tmp_path)
+def test_tables_are_read_whole(out):
     agreement = rows(out / "agreement_by_size.csv")
     assert len(agreement) == 1 + 4 * 5  # 4 kinds x 5 size classes
     assert {r[0] for r in agreement[1:]} == {"box", "cylinder", "barrel", "mix"}
@@ -44,9 +47,8 @@ def test_tables_are_read_whole(tmp_path):
     assert analysis[0][:8] == ["pile", "N", "CON", "SGL", "LSG", "PLY", "ACT", "SUPP"]
 
 
-def test_svgs_draw_one_line_per_series(tmp_path):
+def test_svgs_draw_one_line_per_series(out):
     """Each series is a clipped path through every row's point: (series, points) per figure."""
-    out = regenerate(tmp_path)
     svg = "{http://www.w3.org/2000/svg}"
     expected = {
         "agreement_by_size": (4 * 2 * 2, 5),   # kinds x {cascade, local} x {accuracy, pair recall}, 5 sizes
