@@ -1,6 +1,7 @@
 #include <unpile/report/support_graph.hpp>
 
 #include <algorithm>
+#include <set>
 #include <sstream>
 
 namespace unpile {
@@ -51,8 +52,12 @@ std::string supportGraphDot(const Scene& scene, const SceneAnalysis& a) {
       << "  // SUPP solid (supporter -> supported, direct), ACT dashed (actor -> reactor)\n"
       << "  rankdir=BT;\n"
       << "  node [style=filled, fontname=\"Helvetica\"];\n";
+  std::set<int> related;  // static objects that support or are pressed on: the rest (a ceiling) are left out
+  for (const SupportRelation& s : a.support.support) related.insert(s.supporter);
+  for (const Act& r : a.support.act) related.insert(r.reactor);
   for (int k = 0; k < static_cast<int>(scene.objects.size()); ++k) {
     const CostClass cls = costClass(scene, a, k);
+    if (cls == CostClass::kStatic && !related.count(k)) continue;
     const ObjectDecision* o = decisionOf(a, k);
     std::string label = escaped(scene.objects[k].id);  // then DOT's \n line breaks
     if (cls == CostClass::kDetermined && o) label += "\\ncost " + std::to_string(o->cost);

@@ -86,11 +86,21 @@ for (const contact of data.contacts) {
 }
 contactGroup.renderOrder = 2;
 
-// Direct support relations as arrows from the supporter's centre to the supported one's.
+// Direct support relations as arrows from the supporter's centre to the supported one's;
+// from a static supporter (a floor, a wall), from the middle of their contact instead.
 const supportGroup = new THREE.Group();
 scene.add(supportGroup);
+const isStatic = new Set(data.objects.filter((o) => o.static).map((o) => o.id));
+function contactMiddle(a, b) {
+  const contact = data.contacts.find((c) => (c.a === a && c.b === b) || (c.a === b && c.b === a));
+  if (!contact || contact.points.length === 0) return null;
+  return contact.points.reduce((sum, p) => sum.add(new THREE.Vector3(...p)), new THREE.Vector3())
+    .divideScalar(contact.points.length);
+}
 for (const arrow of data.support) {
-  const from = centreOf(arrow.supporter), to = centreOf(arrow.supported);
+  const to = centreOf(arrow.supported);
+  const from = (isStatic.has(arrow.supporter) && contactMiddle(arrow.supporter, arrow.supported)) ||
+               centreOf(arrow.supporter);
   const length = from.distanceTo(to);
   if (length === 0) continue;
   const helper = new THREE.ArrowHelper(to.clone().sub(from).normalize(), from, length, '#000000',

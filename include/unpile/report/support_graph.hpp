@@ -1,8 +1,8 @@
 #pragma once
-// The support graph of an analysis as Graphviz DOT (thesis §5.2, Fig. 5.9): one
+// The support graph of an analysis as Graphviz DOT (thesis §5.2, as Fig. 5.11 right): one
 // node per object coloured by its removal cost, SUPP edges solid (supporter ->
 // supported, direct ones only: the rest is their transitive closure), ACT edges
-// dashed (actor -> reactor). `dot -Tsvg` draws it.
+// dashed (actor -> reactor); static objects only when they are in an edge. `dot -Tsvg` draws it.
 #include <unpile/decision/decision.hpp>
 
 #include <string>
