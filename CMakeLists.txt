@@ -71,9 +71,13 @@ unpile_module(scene
           src/scene/stacked_pile.cpp
   PUBLIC unpile::geometry)
 
+# Mesh shapes are read with assimp (Debian libassimp-dev 5.2).
+find_package(assimp REQUIRED)
 unpile_module(io
   SOURCES src/io/scene_reader.cpp src/io/scene_writer.cpp src/io/json_fields.cpp src/io/field_typos.cpp
-  PUBLIC unpile::scene nlohmann_json::nlohmann_json)
+          src/io/mesh_file.cpp
+  PUBLIC unpile::scene nlohmann_json::nlohmann_json
+  PRIVATE assimp::assimp)
 
 unpile_module(refine
   SOURCES src/refine/refine.cpp src/refine/search_state.cpp src/refine/astar.cpp src/refine/dls.cpp

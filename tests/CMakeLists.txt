@@ -50,7 +50,6 @@ endif()
 # Exports read back by the tools they are for: MuJoCo, urdfdom (ROS), assimp.
 find_package(mujoco REQUIRED)
 find_package(urdfdom REQUIRED)
-find_package(assimp REQUIRED)
 unpile_test(exchange_tests SOURCES ${exchange_sources}
             LIBS unpile::exchange unpile::io unpile::simulation mujoco::mujoco urdfdom::urdfdom_model assimp::assimp)
 

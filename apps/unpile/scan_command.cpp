@@ -10,9 +10,11 @@
 #include <unpile/sensing/cloud_io.hpp>
 #include <unpile/sensing/scan.hpp>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <filesystem>
+#include <iostream>
 #include <memory>
 #include <optional>
 #include <sstream>
@@ -156,6 +158,13 @@ Action addScan(CLI::App& app) {
     } catch (const std::invalid_argument& e) {
       optionError("--sensor", e.what());
     }
+
+    // A scan that misses the pile is a result, but most likely a badly placed sensor: say so.
+    const bool saw_object = std::any_of(result.points.begin(), result.points.end(),
+                                        [&](const ScanPoint& p) { return !doc.scene.objects[p.object].is_static; });
+    if (!saw_object && doc.scene.movableCount() > 0)
+      std::cerr << "warning: the scan saw no object, only " << (result.points.empty() ? "nothing" : "static ones")
+                << " (" << result.points.size() << " points); check the sensor pose (--position, --look-at)\n";
 
     const Quat q_file = doc.q_IS.conjugate() * Quat(X_WS.linear());
     const Vec3 p_file = toFileFrame(doc, X_WS.translation());

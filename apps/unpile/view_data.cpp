@@ -86,9 +86,10 @@ ReadAnalysis readAnalysis(const SceneDocument& doc, const NamedJson& report) {
     for (const std::string& id : idList(doc, ctx, *unstable, "unstable")) out.objects[id].cls = CostClass::kCannotStand;
   const json& contacts = ctx.array(ctx.required(top, "contacts"), "contacts");
   for (std::size_t k = 0; k < contacts.size(); ++k) {
-    const io::FieldContext entry = ctx.nested("contacts[" + std::to_string(k) + "]");
-    const json& points = entry.array(entry.required(ctx.object(contacts[k], "contacts[" + std::to_string(k) + "]"),
-                                                    "points"), "points");
+    const std::string field = "contacts[" + std::to_string(k) + "]";
+    const io::FieldContext entry = ctx.nested(field);
+    ctx.object(contacts[k], field);
+    const json& points = entry.array(entry.required(contacts[k], "points"), "points");
     json region = json::array();
     for (std::size_t i = 0; i < points.size(); ++i)
       region.push_back(vecJson(doc.q_IS * entry.point(points[i], "points[" + std::to_string(i) + "]")));

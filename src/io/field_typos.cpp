@@ -16,8 +16,10 @@ constexpr std::string_view kTop[] = {"up", "defaults", "container", "objects", "
 constexpr std::string_view kDefaults[] = {"mass", "friction"};
 constexpr std::string_view kContainer[] = {"type", "position"};
 constexpr std::string_view kObject[] = {"id", "shape", "pose", "static", "mass", "friction", "material"};
-constexpr std::string_view kShape[] = {"type", "size", "radius", "radius_mid", "height", "segments", "vertices", "parts"};
-constexpr std::string_view kPart[] = {"type", "size", "radius", "radius_mid", "height", "segments", "vertices", "pose"};
+constexpr std::string_view kShape[] = {"type",     "size", "radius", "radius_mid", "height",      "segments",
+                                       "vertices", "parts", "file", "scale",     "convex_parts"};
+constexpr std::string_view kPart[] = {"type", "size", "radius", "radius_mid", "height", "segments", "vertices", "pose",
+                                      "file", "scale"};
 constexpr std::string_view kPose[] = {"position", "orientation", "rpy"};
 constexpr std::string_view kMaterial[] = {"reflectivity"};
 

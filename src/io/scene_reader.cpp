@@ -3,8 +3,10 @@
 
 #include "field_typos.hpp"
 #include "json_fields.hpp"
+#include "mesh_file.hpp"
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <iterator>
@@ -19,6 +21,11 @@ using io::oneLine;
 using nlohmann::json;
 
 constexpr int kDefaultSegments = 36;
+
+// Mesh files are named relative to the scene file's folder (stdin: the working folder).
+std::filesystem::path meshFolder(const std::string& scene_name) {
+  return scene_name == "-" ? std::filesystem::path(".") : std::filesystem::path(scene_name).parent_path();
+}
 
 struct Defaults {
   double mass_min = 1.0, mass_max = 50.0;
@@ -75,7 +82,32 @@ Isometry3 readPose(const FieldContext& ctx, const json& pose) {
   return X;
 }
 
-ConvexPolyhedron readConvexPart(const FieldContext& ctx, const json& shape, const std::string& type) {
+// A "mesh" shape's vertices, one list per mesh in the file: the file relative to the
+// scene's folder, its units scaled by "scale" (default 1: metres).
+std::vector<Vec3List> readMesh(const FieldContext& ctx, const json& shape, const std::filesystem::path& folder) {
+  std::filesystem::path file = ctx.string(ctx.required(shape, "file"), "file");
+  if (file.empty()) ctx.fail("file", "must name a mesh file");
+  if (file.is_relative()) file = folder / file;
+  double scale = 1.0;
+  if (const json* s = ctx.optional(shape, "scale")) scale = ctx.positive(*s, "scale");
+  if (!std::filesystem::is_regular_file(file)) ctx.fail("file", "no such file: " + file.string());
+  std::vector<Vec3List> meshes;
+  try {
+    meshes = io::readMeshFile(file.string());
+  } catch (const std::runtime_error& e) {
+    ctx.fail("file", file.string() + ": " + e.what());
+  }
+  for (Vec3List& mesh : meshes)
+    for (Vec3& v : mesh) {
+      v *= scale;
+      if (!v.allFinite() || v.cwiseAbs().maxCoeff() > kMaxExtent)
+        ctx.fail("file", file.string() + ": a vertex beyond " + std::to_string(kMaxExtent) + " m of the origin");
+    }
+  return meshes;
+}
+
+ConvexPolyhedron readConvexPart(const FieldContext& ctx, const json& shape, const std::string& type,
+                                const std::filesystem::path& folder) {
   try {
     if (type == "box") {
       const json& size_json = ctx.required(shape, "size");
@@ -108,16 +140,33 @@ ConvexPolyhedron readConvexPart(const FieldContext& ctx, const json& shape, cons
       if (points.size() < 4) ctx.fail("vertices", "fewer than 4 vertices");
       return ConvexPolyhedron::hull(points);
     }
+    if (type == "mesh") {  // the hull of every vertex in the file
+      Vec3List points;
+      for (const Vec3List& mesh : readMesh(ctx, shape, folder)) points.insert(points.end(), mesh.begin(), mesh.end());
+      return ConvexPolyhedron::hull(points);
+    }
   } catch (const std::invalid_argument& e) {
-    ctx.fail(type == "convex" ? "vertices" : "type", e.what());
+    ctx.fail(type == "convex" ? "vertices" : type == "mesh" ? "file" : "type", e.what());
   }
-  ctx.fail("type", "unknown shape type '" + type + "' (box, cylinder, barrel, convex, compound)");
+  ctx.fail("type", "unknown shape type '" + type + "' (box, cylinder, barrel, convex, mesh, compound)");
 }
 
-Shape readShape(const FieldContext& ctx, const json& shape) {
+Shape readShape(const FieldContext& ctx, const json& shape, const std::filesystem::path& folder) {
   ctx.object(shape, "");
   const std::string type = ctx.string(ctx.required(shape, "type"), "type");
-  if (type != "compound") return Shape(readConvexPart(ctx, shape, type));
+  const json* convex_parts = type == "mesh" ? ctx.optional(shape, "convex_parts") : nullptr;
+  if (convex_parts && ctx.boolean(*convex_parts, "convex_parts")) {  // one convex part per mesh in the file
+    std::vector<ShapePart> parts;
+    for (const Vec3List& mesh : readMesh(ctx, shape, folder)) {
+      try {
+        parts.push_back({ConvexPolyhedron::hull(mesh)});
+      } catch (const std::invalid_argument& e) {
+        ctx.fail("file", "part " + std::to_string(parts.size()) + ": " + e.what());
+      }
+    }
+    return Shape(std::move(parts));
+  }
+  if (type != "compound") return Shape(readConvexPart(ctx, shape, type, folder));
   const json& parts = ctx.array(ctx.required(shape, "parts"), "parts");
   if (parts.empty()) ctx.fail("parts", "a compound needs at least one part");
   std::vector<ShapePart> result;
@@ -126,7 +175,7 @@ Shape readShape(const FieldContext& ctx, const json& shape) {
     part_ctx.object(parts[i], "");
     const std::string part_type = part_ctx.string(part_ctx.required(parts[i], "type"), "type");
     if (part_type == "compound") part_ctx.fail("type", "compound parts must be convex shapes");
-    ShapePart part{readConvexPart(part_ctx, parts[i], part_type)};
+    ShapePart part{readConvexPart(part_ctx, parts[i], part_type, folder)};
     if (const json* pose = part_ctx.optional(parts[i], "pose")) part.X_OP = readPose(part_ctx.nested("pose"), *pose);
     result.push_back(std::move(part));
   }
@@ -156,7 +205,7 @@ std::optional<double> readMaterial(const FieldContext& ctx, const json& value) {
 }
 
 SceneObject readObject(const std::string& file, const json& entry, size_t index, const Defaults& defaults,
-                       const Isometry3& X_IS) {
+                       const Isometry3& X_IS, const std::filesystem::path& folder) {
   const FieldContext root(file, "");
   const std::string where = "objects[" + std::to_string(index) + "]";
   root.object(entry, where);
@@ -164,7 +213,7 @@ SceneObject readObject(const std::string& file, const json& entry, size_t index,
   o.id = root.string(root.nested(where).required(entry, "id"), where + ".id");
   if (o.id.empty()) root.fail(where + ".id", "id must not be empty");
   const FieldContext ctx(file, o.id);
-  o.shape = readShape(ctx.nested("shape"), ctx.required(entry, "shape"));
+  o.shape = readShape(ctx.nested("shape"), ctx.required(entry, "shape"), folder);
   o.X_WO = X_IS * readPose(ctx.nested("pose"), ctx.required(entry, "pose"));
   if (const json* s = ctx.optional(entry, "static")) o.is_static = ctx.boolean(*s, "static");
   o.mass_min = defaults.mass_min;
@@ -354,7 +403,7 @@ SceneDocument parseScene(const json& input, const std::string& name) {
   const json& objects = ctx.array(ctx.required(input, "objects"), "objects");
   std::set<std::string> ids;
   for (size_t k = 0; k < objects.size(); ++k) {
-    SceneObject o = readObject(name, objects[k], k, defaults, X_IS);
+    SceneObject o = readObject(name, objects[k], k, defaults, X_IS, meshFolder(name));
     if (!ids.insert(o.id).second) FieldContext(name, o.id).fail("id", "duplicate id");
     doc.object_of_entry.push_back(static_cast<int>(doc.scene.objects.size()));
     doc.scene.objects.push_back(std::move(o));

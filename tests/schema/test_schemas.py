@@ -173,6 +173,7 @@ REPORTS = [
     ("analyze tent: edge contacts", "analyze.schema.json", lambda o: o.stdout("analyze", DATA / "analysis/tent.json")),
     ("analyze y up", "analyze.schema.json", lambda o: o.stdout("analyze", DATA / "io/yup_scene.json")),
     ("analyze mixed shapes", "analyze.schema.json", lambda o: o.stdout("analyze", DATA / "io/all_shapes.json")),
+    ("analyze mesh shapes", "analyze.schema.json", lambda o: o.stdout("analyze", DATA / "io/mesh_shapes.json")),
     ("plan truth", "plan.schema.json", lambda o: o.stdout("plan", TRUTH)),
     ("plan noisy: stops", "plan.schema.json", lambda o: o.stdout("plan", NOISY)),
     ("plan lever: held", "plan.schema.json", lambda o: o.stdout("plan", DATA / "analysis/lever.json")),
