@@ -84,7 +84,7 @@ for (const contact of data.contacts) {
   region.userData.ends = [contact.a, contact.b];
   contactGroup.add(region);
 }
-contactGroup.renderOrder = 2;
+contactGroup.renderOrder = 2;  // a group's order holds for all it contains: after the objects
 
 // Direct support relations as arrows from the supporter's centre to the supported one's;
 // from a static supporter (a floor, a wall), from the middle of their contact instead.
@@ -105,8 +105,10 @@ for (const arrow of data.support) {
   if (length === 0) continue;
   const helper = new THREE.ArrowHelper(to.clone().sub(from).normalize(), from, length, '#000000',
                                        Math.min(0.25 * length, 0.12), Math.min(0.12 * length, 0.06));
-  helper.traverse((child) => { if (child.material) child.material.depthTest = false; });
-  helper.renderOrder = 3;
+  helper.traverse((child) => {  // drawn over the objects they join
+    if (child.material) child.material.depthTest = false;
+    child.renderOrder = 3;
+  });
   helper.userData.ends = [arrow.supporter, arrow.supported];
   supportGroup.add(helper);
 }
