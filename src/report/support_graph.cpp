@@ -17,7 +17,12 @@ std::string escaped(const std::string& s) {
   return e;
 }
 
-std::string quoted(const std::string& s) { return "\"" + escaped(s) + "\""; }
+std::string quoted(const std::string& s) {
+  std::string q(1, '"');  // appended, not concatenated: GCC 12 warns falsely (-Wrestrict) on "\"" + s
+  q += escaped(s);
+  q += '"';
+  return q;
+}
 
 const ObjectDecision* decisionOf(const SceneAnalysis& a, int object) {
   for (const ObjectDecision& o : a.decision.objects)

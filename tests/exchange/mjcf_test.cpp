@@ -104,11 +104,15 @@ TEST(Mjcf, SettledMixedPileOfMeshesLoadsAsTheSceneHasIt) {
 // Box sizes, the w-first quaternion and the friction priorities, read back from the model.
 TEST(Mjcf, BoxesFrictionAndQuaternionOrderReadBack) {
   Scene scene;
-  SceneObject floor{.id = "floor", .shape = Shape(ConvexPolyhedron::box({4, 4, 0.1}))};
+  SceneObject floor;
+  floor.id = "floor";
+  floor.shape = Shape(ConvexPolyhedron::box({4, 4, 0.1}));
   floor.is_static = true;
   floor.friction = 0.9;
   floor.X_WO.translation() = Vec3(0, 0, -0.05);
-  SceneObject box{.id = "B<1>", .shape = Shape(ConvexPolyhedron::box({0.6, 0.4, 0.2}))};
+  SceneObject box;
+  box.id = "B<1>";
+  box.shape = Shape(ConvexPolyhedron::box({0.6, 0.4, 0.2}));
   box.friction = 0.3;
   box.mass_min = 2;
   box.mass_max = 6;
