@@ -62,6 +62,7 @@ install(TARGETS unpile_core EXPORT unpileTargets)
 
 unpile_module(geometry
   SOURCES src/geometry/polyhedron.cpp src/geometry/shape.cpp src/geometry/sat.cpp src/geometry/broadphase.cpp
+          src/geometry/inertia.cpp
   PUBLIC unpile::core
   PRIVATE Qhull::qhull_r)
 
@@ -70,9 +71,13 @@ unpile_module(scene
           src/scene/stacked_pile.cpp
   PUBLIC unpile::geometry)
 
+# Mesh shapes are read with assimp (Debian libassimp-dev 5.2).
+find_package(assimp REQUIRED)
 unpile_module(io
   SOURCES src/io/scene_reader.cpp src/io/scene_writer.cpp src/io/json_fields.cpp src/io/field_typos.cpp
-  PUBLIC unpile::scene nlohmann_json::nlohmann_json)
+          src/io/mesh_file.cpp
+  PUBLIC unpile::scene nlohmann_json::nlohmann_json
+  PRIVATE assimp::assimp)
 
 unpile_module(refine
   SOURCES src/refine/refine.cpp src/refine/search_state.cpp src/refine/astar.cpp src/refine/dls.cpp
@@ -101,7 +106,7 @@ unpile_module(sensing
 
 # JSON reports and text summaries of refinement, analysis, plans and scans (CLI and Python share them).
 unpile_module(report
-  SOURCES src/report/reports.cpp src/report/scan_report.cpp
+  SOURCES src/report/reports.cpp src/report/scan_report.cpp src/report/support_graph.cpp
   PUBLIC unpile::decision unpile::io unpile::refine unpile::sensing)
 
 # Physics-settled piles, removal ground truth and agreement (Bullet, double build, margin 0).
@@ -111,12 +116,17 @@ unpile_module(simulation
   PUBLIC unpile::decision unpile::io
   PRIVATE PkgConfig::BULLET TBB::tbb)
 
+# Scenes out to MuJoCo (MJCF), ROS (URDF) and mesh tools (OBJ).
+unpile_module(exchange
+  SOURCES src/exchange/mjcf.cpp src/exchange/urdf.cpp src/exchange/obj.cpp
+  PUBLIC unpile::scene)
+
 # The whole library: unpile::unpile.
 add_library(unpile INTERFACE)
 add_library(unpile::unpile ALIAS unpile)
 target_link_libraries(unpile INTERFACE unpile::geometry unpile::scene unpile::io unpile::refine
                                        unpile::contacts unpile::statics unpile::decision unpile::report unpile::sensing
-                                       unpile::simulation)
+                                       unpile::simulation unpile::exchange)
 install(TARGETS unpile EXPORT unpileTargets)
 install(DIRECTORY include/unpile TYPE INCLUDE)
 install(FILES LICENSE README.md TYPE DOC)
