@@ -1,0 +1,52 @@
+#pragma once
+// The pair features of thesis §5.3.2 (eq. 5.10-5.16) for detected objects X, Y
+// and the point cloud of the scene:
+//   F(X, Y) = [FH(X, Y), FBB(X, Y), FDBAF(X), FDBAF(Y)]   (5.16), 20 values:
+//   FH  = [h(X), h(Y)], heights of the centroids above the floor (5.15), m;
+//   FBB = BB(X) - BB(Y), BB = [xmin, ymin, zmin, xmax, ymax, zmax] (5.13-5.14), m;
+//   FDBAF(X) = [f(cp1) ... f(cp6)] (5.10-5.12), cp = centroid -/+ d along x, y, z.
+// The thesis is y up; here z is up, so FBB's third and sixth entries are heights.
+#include <unpile/scene/scene.hpp>
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace unpile {
+
+struct FeatureOptions {
+  double sigma = 0.1;  // m, width of the DBAF Gaussians (eq. 5.10)
+  double d = 0.25;     // m, offset of the six interest points from the centroid (eq. 5.11)
+};
+
+inline constexpr int kPairFeatureCount = 20;
+using PairFeatures = std::array<double, kPairFeatureCount>;
+// Column names of PairFeatures, in order (the dataset CSV's feature columns).
+const std::array<std::string, kPairFeatureCount>& pairFeatureNames();
+
+// f(cp) of eq. 5.10: the mean over the cloud of the 3-D normal density N(cp; p_k, sigma^2 I),
+// in m^-3. (The thesis prints the normaliser as sqrt((2 pi sigma)^3); the density's is
+// (2 pi sigma^2)^(3/2). A constant factor either way.) An empty cloud gives 0.
+double dbaf(const Vec3& cp, const Vec3List& cloud_W, double sigma);
+
+// The height of the floor the pile stands on: the lowest top face among the
+// static objects (the container floor), or without static objects the lowest
+// point of any object.
+double floorHeight(const Scene& scene);
+
+// Features of one detected object, computed once and combined per pair.
+struct ObjectFeatures {
+  double height = 0.0;               // centroid above the floor (eq. 5.15)
+  std::array<double, 6> box{};       // BB (eq. 5.13)
+  std::array<double, 6> dbaf{};      // FDBAF (eq. 5.12)
+};
+
+ObjectFeatures objectFeatures(const SceneObject& object, double floor_z, const Vec3List& cloud_W,
+                              const FeatureOptions& options);
+PairFeatures pairFeatures(const ObjectFeatures& x, const ObjectFeatures& y);
+
+// Features of every object of `detected` (scene order, movable objects only).
+std::vector<ObjectFeatures> detectedFeatures(const Scene& detected, const Vec3List& cloud_W,
+                                             const FeatureOptions& options);
+
+}  // namespace unpile

@@ -1,0 +1,68 @@
+#pragma once
+// A learned estimate of P(SUPP(X, Y)) for detected objects (thesis §5.3.1): a
+// classifier trained on pair features (features.hpp) and saved as a model file
+// (docs/format.md, "Model file"): one JSON header line naming the learner and
+// the feature options, then the learner's own serialised model.
+#include <unpile/learning/features.hpp>
+#include <unpile/scene/scene.hpp>
+
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace unpile {
+
+// p[i * n + j] = P(SUPP(ids[i], ids[j])), "ids[i] supports ids[j]"; the diagonal is 0.
+struct SupportProbabilities {
+  std::vector<std::string> ids;  // the movable objects of the detected scene, in scene order
+  std::vector<double> p;         // n * n, row-major
+  double at(std::size_t i, std::size_t j) const { return p[i * ids.size() + j]; }
+};
+
+enum class Learner { rf, svm, mlp, gbdt };
+const char* learnerName(Learner learner);
+// "rf", "svm", "mlp", "gbdt"; throws std::invalid_argument otherwise.
+Learner learnerFromName(const std::string& name);
+
+// One trained classifier (opaque: OpenCV, libsvm or XGBoost inside).
+class Classifier;
+
+class SupportModel {
+ public:
+  // Throws InputError naming the file when it is missing, of another format
+  // version or learner, or corrupt.
+  static SupportModel load(const std::filesystem::path& path);
+  // The model shipped with unpile (data/models/default.model, see
+  // scripts/train-default-model.sh), embedded in the library.
+  static SupportModel shippedDefault();
+  // Parses the bytes of a model file; `name` is used in errors.
+  static SupportModel fromBytes(const std::string& bytes, const std::string& name);
+
+  SupportModel(Learner learner, FeatureOptions features, std::shared_ptr<const Classifier> classifier);
+
+  Learner learner() const { return learner_; }
+  // The feature options the model was trained with; predict should use the same.
+  const FeatureOptions& featureOptions() const { return features_; }
+
+  // P(SUPP(X, Y)) of one feature vector.
+  double probability(const PairFeatures& features) const;
+  // Every ordered pair of the movable objects of `detected`; cloud_W is the
+  // scan in the internal z-up frame (cloudInWorld).
+  SupportProbabilities predict(const Scene& detected, const Vec3List& cloud_W,
+                               const FeatureOptions& options) const;
+  SupportProbabilities predict(const Scene& detected, const Vec3List& cloud_W) const {
+    return predict(detected, cloud_W, features_);
+  }
+
+  // The whole model file.
+  std::string toBytes() const;
+  void save(const std::string& path) const;  // writeText: whole or not at all
+
+ private:
+  Learner learner_;
+  FeatureOptions features_;
+  std::shared_ptr<const Classifier> classifier_;
+};
+
+}  // namespace unpile
