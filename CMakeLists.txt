@@ -36,6 +36,16 @@ pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 find_package(TBB REQUIRED)
 # Ray casting for simulated range scans (Debian libembree-dev 3.13).
 find_package(embree 3 REQUIRED)
+# Learned support probabilities (thesis §5.3.1): OpenCV ml (random forest, MLP;
+# Debian libopencv-ml-dev ships no CMake or pkg-config file), libsvm, XGBoost.
+find_path(OPENCV_INCLUDE_DIR opencv2/ml.hpp PATH_SUFFIXES opencv4 REQUIRED)
+find_library(OPENCV_CORE_LIBRARY opencv_core REQUIRED)
+find_library(OPENCV_ML_LIBRARY opencv_ml REQUIRED)
+find_path(LIBSVM_INCLUDE_DIR libsvm/svm.h REQUIRED)
+find_library(LIBSVM_LIBRARY svm REQUIRED)
+# (Debian's xgboost CMake file also wants the xgboost program: the library alone is found.)
+find_path(XGBOOST_INCLUDE_DIR xgboost/c_api.h REQUIRED)
+find_library(XGBOOST_LIBRARY xgboost REQUIRED)
 
 # One target per module: core <- geometry <- scene <- {io, refine, contacts};
 # contacts <- statics <- decision.
@@ -111,12 +121,34 @@ unpile_module(simulation
   PUBLIC unpile::decision unpile::io
   PRIVATE PkgConfig::BULLET TBB::tbb)
 
+# Pair features, training sets and support classifiers for incomplete detections
+# (thesis §5.3.1-5.3.2, §5.5.1); the shipped model is embedded in the library.
+set(UNPILE_DEFAULT_MODEL ${PROJECT_SOURCE_DIR}/data/models/default.model)
+set(UNPILE_DEFAULT_MODEL_CPP ${CMAKE_CURRENT_BINARY_DIR}/generated/default_model.cpp)
+set(UNPILE_DEFAULT_MODEL_DEPENDS ${PROJECT_SOURCE_DIR}/cmake/embed_file.cmake)
+if(EXISTS ${UNPILE_DEFAULT_MODEL})
+  list(APPEND UNPILE_DEFAULT_MODEL_DEPENDS ${UNPILE_DEFAULT_MODEL})
+endif()
+add_custom_command(OUTPUT ${UNPILE_DEFAULT_MODEL_CPP}
+  COMMAND ${CMAKE_COMMAND} -DINPUT=${UNPILE_DEFAULT_MODEL} -DOUTPUT=${UNPILE_DEFAULT_MODEL_CPP}
+          -P ${PROJECT_SOURCE_DIR}/cmake/embed_file.cmake
+  DEPENDS ${UNPILE_DEFAULT_MODEL_DEPENDS}
+  COMMENT "Embedding data/models/default.model")
+unpile_module(learning
+  SOURCES src/learning/features.cpp src/learning/training_set.cpp src/learning/training.cpp
+          src/learning/support_model.cpp src/learning/classifier.cpp src/learning/opencv_learners.cpp
+          src/learning/svm_learner.cpp src/learning/xgboost_learner.cpp ${UNPILE_DEFAULT_MODEL_CPP}
+  PUBLIC unpile::io unpile::sensing
+  PRIVATE ${OPENCV_ML_LIBRARY} ${OPENCV_CORE_LIBRARY} ${LIBSVM_LIBRARY} ${XGBOOST_LIBRARY})
+target_include_directories(unpile_learning SYSTEM PRIVATE ${OPENCV_INCLUDE_DIR} ${LIBSVM_INCLUDE_DIR} ${XGBOOST_INCLUDE_DIR})
+install(FILES ${UNPILE_DEFAULT_MODEL} DESTINATION ${CMAKE_INSTALL_DATADIR}/unpile/models OPTIONAL)
+
 # The whole library: unpile::unpile.
 add_library(unpile INTERFACE)
 add_library(unpile::unpile ALIAS unpile)
 target_link_libraries(unpile INTERFACE unpile::geometry unpile::scene unpile::io unpile::refine
                                        unpile::contacts unpile::statics unpile::decision unpile::report unpile::sensing
-                                       unpile::simulation)
+                                       unpile::simulation unpile::learning)
 install(TARGETS unpile EXPORT unpileTargets)
 install(DIRECTORY include/unpile TYPE INCLUDE)
 install(FILES LICENSE README.md TYPE DOC)

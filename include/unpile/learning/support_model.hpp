@@ -3,8 +3,11 @@
 // classifier trained on pair features (features.hpp) and saved as a model file
 // (docs/format.md, "Model file"): one JSON header line naming the learner and
 // the feature options, then the learner's own serialised model.
+#include <unpile/io/scene_io.hpp>
 #include <unpile/learning/features.hpp>
-#include <unpile/scene/scene.hpp>
+#include <unpile/sensing/cloud_io.hpp>
+
+#include <nlohmann/json.hpp>
 
 #include <filesystem>
 #include <memory>
@@ -25,6 +28,16 @@ const char* learnerName(Learner learner);
 // "rf", "svm", "mlp", "gbdt"; throws std::invalid_argument otherwise.
 Learner learnerFromName(const std::string& name);
 
+// The points of a cloud file (in the scene file's frame) in the internal z-up frame.
+Vec3List cloudInWorld(const SceneDocument& doc, const std::vector<LabelledPoint>& cloud);
+
+// Standardisation of the features learned from the training rows: x' = (x - mean) / scale.
+struct FeatureScaling {
+  PairFeatures mean{}, scale{};
+  static FeatureScaling fit(const std::vector<PairFeatures>& rows);  // scale 1 where a column is constant
+  PairFeatures apply(const PairFeatures& f) const;
+};
+
 // One trained classifier (opaque: OpenCV, libsvm or XGBoost inside).
 class Classifier;
 
@@ -39,14 +52,17 @@ class SupportModel {
   // Parses the bytes of a model file; `name` is used in errors.
   static SupportModel fromBytes(const std::string& bytes, const std::string& name);
 
-  SupportModel(Learner learner, FeatureOptions features, std::shared_ptr<const Classifier> classifier);
+  SupportModel(Learner learner, FeatureOptions features, FeatureScaling scaling, nlohmann::json params,
+               std::shared_ptr<const Classifier> classifier);
 
   Learner learner() const { return learner_; }
   // The feature options the model was trained with; predict should use the same.
   const FeatureOptions& featureOptions() const { return features_; }
+  // The hyper-parameters it was trained with.
+  const nlohmann::json& params() const { return params_; }
 
-  // P(SUPP(X, Y)) of one feature vector.
-  double probability(const PairFeatures& features) const;
+  // P(SUPP(X, Y)) of each feature vector (unscaled, as pairFeatures gives them).
+  std::vector<double> probabilities(const std::vector<PairFeatures>& rows) const;
   // Every ordered pair of the movable objects of `detected`; cloud_W is the
   // scan in the internal z-up frame (cloudInWorld).
   SupportProbabilities predict(const Scene& detected, const Vec3List& cloud_W,
@@ -62,6 +78,8 @@ class SupportModel {
  private:
   Learner learner_;
   FeatureOptions features_;
+  FeatureScaling scaling_;
+  nlohmann::json params_;
   std::shared_ptr<const Classifier> classifier_;
 };
 

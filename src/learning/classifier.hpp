@@ -1,0 +1,50 @@
+#pragma once
+// The learners behind SupportModel (thesis §5.3.1), each wrapping a Debian
+// library: random forest and MLP (OpenCV ml), SVM with Platt scaling (libsvm),
+// gradient-boosted trees (XGBoost). Inputs are standardised features.
+#include <unpile/learning/support_model.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace unpile {
+
+class Classifier {
+ public:
+  virtual ~Classifier() = default;
+  // P(label = 1) of each row.
+  virtual std::vector<double> probabilities(const std::vector<PairFeatures>& rows) const = 0;
+  // The library's own serialised model (the model file's payload).
+  virtual std::string serialise() const = 0;
+};
+
+// The hyper-parameter grid searched by cross-validation, one JSON object per point.
+std::vector<nlohmann::json> hyperGrid(Learner learner);
+
+// Trains on rows with labels 0/1 (both present); deterministic from the seed.
+std::unique_ptr<Classifier> trainClassifier(Learner learner, const nlohmann::json& params,
+                                            const std::vector<PairFeatures>& rows, const std::vector<int>& labels,
+                                            std::uint64_t seed);
+
+// Throws std::runtime_error when the payload is not a model of that learner.
+std::unique_ptr<Classifier> deserialiseClassifier(Learner learner, const std::string& payload);
+
+// Per learner (one file each).
+std::unique_ptr<Classifier> trainForest(const nlohmann::json& params, const std::vector<PairFeatures>& rows,
+                                        const std::vector<int>& labels, std::uint64_t seed);
+std::unique_ptr<Classifier> trainPerceptron(const nlohmann::json& params, const std::vector<PairFeatures>& rows,
+                                            const std::vector<int>& labels, std::uint64_t seed);
+std::unique_ptr<Classifier> trainSvm(const nlohmann::json& params, const std::vector<PairFeatures>& rows,
+                                     const std::vector<int>& labels, std::uint64_t seed);
+std::unique_ptr<Classifier> trainBoosted(const nlohmann::json& params, const std::vector<PairFeatures>& rows,
+                                         const std::vector<int>& labels, std::uint64_t seed);
+std::unique_ptr<Classifier> loadForest(const std::string& payload);
+std::unique_ptr<Classifier> loadPerceptron(const std::string& payload);
+std::unique_ptr<Classifier> loadSvm(const std::string& payload);
+std::unique_ptr<Classifier> loadBoosted(const std::string& payload);
+
+}  // namespace unpile

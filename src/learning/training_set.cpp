@@ -1,0 +1,142 @@
+// Incomplete detections, their pair rows, and the dataset CSV (thesis §5.5.1).
+#include <unpile/core/error.hpp>
+#include <unpile/learning/training_set.hpp>
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace unpile {
+namespace {
+
+std::string number(double v) {
+  char buffer[32];
+  const auto result = std::to_chars(buffer, buffer + sizeof(buffer), v);
+  return std::string(buffer, result.ptr);
+}
+
+std::vector<std::string> splitCsv(const std::string& line) {
+  std::vector<std::string> cells;
+  std::string cell;
+  std::istringstream in(line);
+  while (std::getline(in, cell, ',')) cells.push_back(cell);
+  if (!line.empty() && line.back() == ',') cells.emplace_back();
+  return cells;
+}
+
+// Leading columns before the features, and the label after them.
+const std::vector<std::string>& leadingColumns() {
+  static const std::vector<std::string> columns = {"pile", "kind", "set", "x", "y", "sigma", "d"};
+  return columns;
+}
+
+}  // namespace
+
+std::vector<std::vector<int>> drawDetectedSets(const std::vector<int>& visible, int m, int count, Random& random) {
+  std::vector<std::vector<int>> sets;
+  const int size = std::min<int>(m, static_cast<int>(visible.size()));
+  if (size < 2) return sets;
+  for (int s = 0; s < count; ++s) {
+    std::vector<int> pool = visible;
+    // Partial Fisher-Yates: the first `size` entries are a uniform random subset.
+    for (int k = 0; k < size; ++k) std::swap(pool[k], pool[k + random.index(static_cast<int>(pool.size()) - k)]);
+    std::vector<int> set(pool.begin(), pool.begin() + size);
+    std::sort(set.begin(), set.end());
+    sets.push_back(std::move(set));
+  }
+  return sets;
+}
+
+Scene detectedScene(const Scene& full, const std::vector<int>& set) {
+  Scene detected;
+  for (int i = 0; i < static_cast<int>(full.objects.size()); ++i)
+    if (full.objects[i].is_static || std::binary_search(set.begin(), set.end(), i))
+      detected.objects.push_back(full.objects[i]);
+  return detected;
+}
+
+std::vector<TrainingRow> setRows(const std::string& pile, const std::string& kind, int set_index, const Scene& full,
+                                 const std::vector<int>& set, const std::vector<std::vector<int>>& supports,
+                                 const Vec3List& cloud_W, const FeatureOptions& options) {
+  const Scene detected = detectedScene(full, set);
+  const std::vector<ObjectFeatures> features = detectedFeatures(detected, cloud_W, options);
+  std::vector<TrainingRow> rows;
+  for (std::size_t a = 0; a < set.size(); ++a)
+    for (std::size_t b = 0; b < set.size(); ++b) {
+      if (a == b) continue;
+      TrainingRow row;
+      row.pile = pile;
+      row.kind = kind;
+      row.set = set_index;
+      row.x = full.objects[set[a]].id;
+      row.y = full.objects[set[b]].id;
+      row.features = pairFeatures(features[a], features[b]);
+      const std::vector<int>& s = supports[set[a]];
+      row.label = std::find(s.begin(), s.end(), set[b]) != s.end() ? 1 : 0;
+      rows.push_back(std::move(row));
+    }
+  return rows;
+}
+
+std::string csvHeader() {
+  std::string line;
+  for (const std::string& c : leadingColumns()) line += c + ",";
+  for (const std::string& c : pairFeatureNames()) line += c + ",";
+  return line + "label\n";
+}
+
+std::string csvLine(const TrainingRow& row, const FeatureOptions& options) {
+  std::string line = row.pile + "," + row.kind + "," + std::to_string(row.set) + "," + row.x + "," + row.y + "," +
+                     number(options.sigma) + "," + number(options.d) + ",";
+  for (double v : row.features) line += number(v) + ",";
+  return line + std::to_string(row.label) + "\n";
+}
+
+TrainingTable readTrainingCsv(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path, "", "", "cannot open the file");
+  std::string line;
+  if (!std::getline(in, line) || line + "\n" != csvHeader())
+    throw InputError(path, "", "", "line 1: not an unpile dataset header (expected " +
+                                       csvHeader().substr(0, csvHeader().size() - 1) + ")");
+  const std::vector<std::string> columns = splitCsv(csvHeader().substr(0, csvHeader().size() - 1));
+  TrainingTable table;
+  const std::size_t lead = leadingColumns().size();
+  for (int line_number = 2; std::getline(in, line); ++line_number) {
+    if (line.empty()) continue;
+    const std::vector<std::string> cells = splitCsv(line);
+    const std::string where = "line " + std::to_string(line_number) + ": ";
+    if (cells.size() != columns.size())
+      throw InputError(path, "", "", where + std::to_string(cells.size()) + " columns, expected " +
+                                         std::to_string(columns.size()));
+    auto value = [&](std::size_t c) {
+      double v = 0;
+      const std::string& s = cells[c];
+      const auto result = std::from_chars(s.data(), s.data() + s.size(), v);
+      if (s.empty() || result.ec != std::errc() || result.ptr != s.data() + s.size() || !std::isfinite(v))
+        throw InputError(path, "", columns[c], where + "'" + s + "' is not a finite number");
+      return v;
+    };
+    TrainingRow row;
+    row.pile = cells[0];
+    row.kind = cells[1];
+    row.set = static_cast<int>(value(2));
+    row.x = cells[3];
+    row.y = cells[4];
+    const FeatureOptions options{value(5), value(6)};
+    if (table.rows.empty()) table.options = options;
+    else if (options.sigma != table.options.sigma || options.d != table.options.d)
+      throw InputError(path, "", "sigma", where + "sigma and d differ from the first row's");
+    for (int j = 0; j < kPairFeatureCount; ++j) row.features[j] = value(lead + j);
+    const double label = value(columns.size() - 1);
+    if (label != 0 && label != 1) throw InputError(path, "", "label", where + "expected 0 or 1");
+    row.label = static_cast<int>(label);
+    table.rows.push_back(std::move(row));
+  }
+  if (table.rows.empty()) throw InputError(path, "", "", "no rows");
+  return table;
+}
+
+}  // namespace unpile
