@@ -27,5 +27,7 @@ Action addGenerate(CLI::App& app);
 Action addOracle(CLI::App& app);
 Action addAgree(CLI::App& app);
 Action addScan(CLI::App& app);
+Action addDataset(CLI::App& app);
+Action addLearn(CLI::App& app);
 
 }  // namespace unpile::cli

@@ -53,6 +53,10 @@ int main(int argc, char** argv) {
       unpile::cli::addAgree);
   add("scan", "simulated range scan (kinect, sr4000, fotonic-b70, lms200-tilt, ideal, custom): point cloud, "
       "visible fraction of each object", unpile::cli::addScan);
+  add("dataset", "training rows for support classifiers: incomplete sets drawn from the visible layer of "
+      "generated piles, pair features (thesis eq. 5.16), SUPP labels", unpile::cli::addDataset);
+  add("learn", "train a support classifier (rf, svm, mlp, gbdt) on a dataset CSV: model file and test metrics",
+      unpile::cli::addLearn);
 
   // The app takes no positional argument: the first that is not an option names the command.
   for (int k = 1; k < argc; ++k) {

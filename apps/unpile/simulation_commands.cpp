@@ -3,6 +3,7 @@
 #include "analysis_options.hpp"
 #include "commands.hpp"
 #include "option_checks.hpp"
+#include "pile_inputs.hpp"
 #include "progress_bar.hpp"
 
 #include <unpile/core/error.hpp>
@@ -16,7 +17,6 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <limits>
 #include <memory>
@@ -101,63 +101,6 @@ OracleOptions resolved(const OracleFlags& f) {
   o.early_exit = !f.full_duration;
   o.physics.contact_normal = contactNormalFromString(f.contact_normal);
   return o;
-}
-
-std::string generationKind(const SceneDocument& doc) {
-  const auto g = doc.json.find("generation");
-  if (g != doc.json.end() && g->is_object() && g->contains("kind") && (*g)["kind"].is_string())
-    return (*g)["kind"].get<std::string>();
-  return "-";
-}
-
-// Scene files to run; a dataset index (a JSON object with "piles" and no
-// "objects") stands for the piles it lists.
-std::vector<std::string> expandScenes(const std::vector<std::string>& inputs) {
-  std::vector<std::string> scenes;
-  for (const std::string& path : inputs) {
-    if (path != "-" && std::filesystem::path(path).filename() == "index.json") {
-      std::ifstream in(path);
-      nlohmann::json index = nlohmann::json::parse(in, nullptr, false);
-      if (index.is_object() && index.contains("piles") && !index.contains("objects")) {
-        for (const nlohmann::json& e : index["piles"])
-          if (e.contains("file") && e["file"].is_string())
-            scenes.push_back((std::filesystem::path(path).parent_path() / e["file"].get<std::string>()).string());
-        continue;
-      }
-    }
-    scenes.push_back(path);
-  }
-  return scenes;
-}
-
-// A JSON file that is not a scene (an oracle or agree report); bad input exits 2.
-nlohmann::json readJsonReport(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path, "", "", "cannot open the file");
-  nlohmann::json report = nlohmann::json::parse(in, nullptr, false);
-  if (report.is_discarded()) throw InputError(path, "", "", "unreadable JSON");
-  return report;
-}
-
-// The oracle of a pile: read from `oracle_dir`/<pile>.oracle.json when it is
-// there, else simulated (and written there, when a folder is given).
-OracleResult oracleOf(const std::string& path, const SceneDocument& doc, const OracleOptions& oracle,
-                      const std::string& oracle_dir) {
-  if (oracle_dir.empty()) return runOracle(doc.scene, oracle);
-  const std::filesystem::path cached =
-      std::filesystem::path(oracle_dir) / (std::filesystem::path(path).stem().string() + ".oracle.json");
-  if (std::filesystem::exists(cached)) {
-    const nlohmann::json report = readJsonReport(cached.string());
-    try {
-      return oracleFromJson(doc.scene, report, oracle);
-    } catch (const std::invalid_argument& e) {
-      throw InputError(cached.string(), "", "", e.what());
-    }
-  }
-  const OracleResult result = runOracle(doc.scene, oracle);
-  std::filesystem::create_directories(oracle_dir);
-  writeJson(oracleJson(doc.scene, result, oracle), cached.string());
-  return result;
 }
 
 PileAgreement agreeOne(const std::string& path, const AnalysisOptions& analysis, const OracleOptions& oracle,
