@@ -12,7 +12,7 @@ function(unpile_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-foreach(module core geometry scene io refine cli contacts statics decision sensing simulation)
+foreach(module core geometry scene io refine cli contacts statics decision sensing simulation learning)
   file(GLOB ${module}_sources CONFIGURE_DEPENDS ${module}/*_test.cpp)
 endforeach()
 # The parallel loop is private to the modules (src/core/parallel.hpp): its test reaches into src.
@@ -45,6 +45,9 @@ if(sensing_sources)
 endif()
 if(simulation_sources)
   unpile_test(simulation_tests SOURCES ${simulation_sources} LIBS unpile::simulation unpile::io)
+endif()
+if(learning_sources)
+  unpile_test(learning_tests SOURCES ${learning_sources} LIBS unpile::learning unpile::decision)
 endif()
 
 # The installed package and the subproject build, as a user's project sees them.

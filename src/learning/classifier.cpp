@@ -14,7 +14,7 @@ std::vector<nlohmann::json> hyperGrid(Learner learner) {
       return {{{"C", 1.0}, {"gamma", 0.05}}, {{"C", 10.0}, {"gamma", 0.05}},
               {{"C", 1.0}, {"gamma", 0.2}}, {{"C", 10.0}, {"gamma", 0.2}}};
     case Learner::mlp:  // 3 hidden layers of 15 (thesis §5.3.1)
-      return {{{"iterations", 300}}, {{"iterations", 1000}}};
+      return {{{"iterations", 100}, {"learning_rate", 0.01}}, {{"iterations", 300}, {"learning_rate", 0.01}}};
     case Learner::gbdt:
       return {{{"rounds", 100}, {"max_depth", 3}, {"eta", 0.1}}, {{"rounds", 100}, {"max_depth", 5}, {"eta", 0.1}},
               {{"rounds", 200}, {"max_depth", 4}, {"eta", 0.05}}};

@@ -83,9 +83,10 @@ class Forest final : public Classifier {
   cv::Ptr<cv::ml::RTrees> trees_;
 };
 
-// Outputs of the symmetric sigmoid lie in (-1.7159, 1.7159) (OpenCV's defaults);
-// mapped onto (0, 1) they play the part of the thesis' logsig outputs y+, y-.
-constexpr double kSigmoidScale = 1.7159;
+// The net is trained towards targets +1 / -1 (OpenCV scales its outputs back to
+// the targets' range): (y + 1) / 2, clamped to (0, 1], plays the part of the
+// thesis' logsig outputs y+, y-.
+double unitOutput(float y) { return std::clamp((static_cast<double>(y) + 1.0) / 2.0, 1e-9, 1.0); }
 
 class Perceptron final : public Classifier {
  public:
@@ -96,8 +97,7 @@ class Perceptron final : public Classifier {
     std::vector<double> p;
     p.reserve(rows.size());
     for (int i = 0; i < out.rows; ++i) {
-      auto unit = [&](int c) { return std::clamp((out.at<float>(i, c) / kSigmoidScale + 1.0) / 2.0, 1e-9, 1.0); };
-      const double y_plus = unit(0), y_minus = unit(1);
+      const double y_plus = unitOutput(out.at<float>(i, 0)), y_minus = unitOutput(out.at<float>(i, 1));
       const double beta = 1.0 / (y_plus + y_minus);  // eq. 5.7
       p.push_back(1.0 - beta * y_minus);             // eq. 5.8
     }
@@ -133,7 +133,7 @@ std::unique_ptr<Classifier> trainPerceptron(const nlohmann::json& params, const 
   cv::Ptr<cv::ml::ANN_MLP> net = cv::ml::ANN_MLP::create();
   net->setLayerSizes(std::vector<int>{kPairFeatureCount, 15, 15, 15, 2});
   net->setActivationFunction(cv::ml::ANN_MLP::SIGMOID_SYM);  // tanh-shaped (thesis: tansig hidden layers)
-  net->setTrainMethod(cv::ml::ANN_MLP::RPROP);
+  net->setTrainMethod(cv::ml::ANN_MLP::BACKPROP, params.at("learning_rate").get<double>(), 0.1);
   net->setTermCriteria(cv::TermCriteria(cv::TermCriteria::MAX_ITER | cv::TermCriteria::EPS,
                                         params.at("iterations").get<int>(), 1e-7));
   // Targets: output 0 is y+ (label 1), output 1 is y- (label 0).
