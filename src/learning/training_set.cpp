@@ -38,13 +38,15 @@ std::vector<std::vector<int>> drawDetectedSets(const std::vector<int>& visible, 
   std::vector<std::vector<int>> sets;
   const int size = std::min<int>(m, static_cast<int>(visible.size()));
   if (size < 2) return sets;
-  for (int s = 0; s < count; ++s) {
+  // A small layer has fewer subsets than `count`: stop after as many draws
+  // again as were asked for, rather than repeat rows.
+  for (int draw = 0; draw < 2 * count && static_cast<int>(sets.size()) < count; ++draw) {
     std::vector<int> pool = visible;
     // Partial Fisher-Yates: the first `size` entries are a uniform random subset.
     for (int k = 0; k < size; ++k) std::swap(pool[k], pool[k + random.index(static_cast<int>(pool.size()) - k)]);
     std::vector<int> set(pool.begin(), pool.begin() + size);
     std::sort(set.begin(), set.end());
-    sets.push_back(std::move(set));
+    if (std::find(sets.begin(), sets.end(), set) == sets.end()) sets.push_back(std::move(set));
   }
   return sets;
 }

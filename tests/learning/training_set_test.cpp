@@ -22,7 +22,7 @@ TEST(DetectedSets, DistinctVisibleObjectsInSceneOrderFromTheSeed) {
   Random a(5), b(5);
   const auto sets = drawDetectedSets(visible, 3, 50, a);
   EXPECT_EQ(sets, drawDetectedSets(visible, 3, 50, b));
-  ASSERT_EQ(sets.size(), 50u);
+  ASSERT_LE(sets.size(), 35u);
   std::set<std::vector<int>> different;
   for (const auto& s : sets) {
     ASSERT_EQ(s.size(), 3u);
@@ -31,9 +31,10 @@ TEST(DetectedSets, DistinctVisibleObjectsInSceneOrderFromTheSeed) {
     for (int i : s) EXPECT_TRUE(std::count(visible.begin(), visible.end(), i));
     different.insert(s);
   }
-  EXPECT_GT(different.size(), 10u);  // 35 subsets exist: draws vary
+  EXPECT_EQ(different.size(), sets.size());  // no set twice
+  EXPECT_GT(sets.size(), 25u);              // and 100 draws find most of the 35 subsets
   Random c(1);
-  EXPECT_EQ(drawDetectedSets({2, 5}, 5, 2, c), (std::vector<std::vector<int>>{{2, 5}, {2, 5}}));
+  EXPECT_EQ(drawDetectedSets({2, 5}, 5, 2, c), (std::vector<std::vector<int>>{{2, 5}}));  // the one subset, once
   EXPECT_TRUE(drawDetectedSets({2}, 5, 2, c).empty());
 }
 

@@ -19,8 +19,9 @@ struct TrainingRow {
   int label = 0;     // 1: X supports Y
 };
 
-// `count` sets of min(m, visible.size()) distinct objects of `visible` each,
-// every set in scene order; none when fewer than two objects are visible.
+// Up to `count` different sets of min(m, visible.size()) distinct objects of
+// `visible` each (fewer when 2 * count draws find no more), every set in scene
+// order; none when fewer than two objects are visible.
 std::vector<std::vector<int>> drawDetectedSets(const std::vector<int>& visible, int m, int count, Random& random);
 
 // The static objects of `full` and the objects of `set`, in scene order: what a
