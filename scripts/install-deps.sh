@@ -7,6 +7,7 @@ packages=(
   build-essential cmake pkg-config
   libeigen3-dev nlohmann-json3-dev libcli11-dev libqhull-dev
   coinor-libclp-dev libbullet-dev libtbb-dev libembree-dev
+  libopencv-ml-dev libsvm-dev libxgboost-dev
   libgtest-dev libbenchmark-dev
   python3-dev pybind11-dev python3-numpy python3-pytest python3-jsonschema
 )

@@ -16,6 +16,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 namespace unpile::cli {
 namespace {
@@ -130,6 +131,7 @@ Action addLearn(CLI::App& app) {
   auto model = std::make_shared<std::string>();
   auto out = std::make_shared<std::string>();
   auto report = std::make_shared<std::string>();
+  auto test = std::make_shared<std::string>();
   auto options = std::make_shared<LearnOptions>();
   app.add_option("data", *data, "the training CSV (unpile dataset)")->required();
   app.add_option("--model", *model, "rf (random forest), svm (RBF, Platt), mlp (3x15 tanh) or gbdt (XGBoost)")
@@ -137,6 +139,7 @@ Action addLearn(CLI::App& app) {
       ->check(CLI::IsMember({"rf", "svm", "mlp", "gbdt"}));
   app.add_option("--out", *out, "the model file to write")->required();
   app.add_option("--report", *report, "write the JSON report here instead of stdout");
+  app.add_option("--test", *test, "also measure the model on this CSV (rows of other piles, e.g. other seeds)");
   app.add_option("--seed", options->seed, "seed of the split, the folds and the learner")->check(seedValue());
   app.add_option("--folds", options->folds, "cross-validation folds of the hyper-parameter search")
       ->check(between(2, 20));
@@ -147,9 +150,18 @@ Action addLearn(CLI::App& app) {
     options->learner = learnerFromName(*model);
     for (const std::string& path : {*out, *report}) checkWritable(path);
     const TrainingTable table = readTrainingCsv(*data);
+    std::optional<TrainingTable> held_out;
+    if (!test->empty()) held_out = readTrainingCsv(*test);
     const LearnResult result = learnSupportModel(table, *options, *data);
+    nlohmann::json held_out_json = nullptr;
+    if (held_out) {
+      if (held_out->options.sigma != table.options.sigma || held_out->options.d != table.options.d)
+        throw InputError(*test, "", "sigma", "sigma and d differ from the training rows'");
+      held_out_json = metricsJson(evaluate(result.model, *held_out));
+      held_out_json["data"] = *test;
+    }
     result.model.save(*out);
-    writeJson(learnReportJson(result, *options, *data, *out), *report);
+    writeJson(learnReportJson(result, *options, *data, *out, held_out_json), *report);
     return 0;
   };
 }

@@ -138,8 +138,14 @@ LearnResult learnSupportModel(const TrainingTable& table, const LearnOptions& op
                      static_cast<int>(train.y.size()), metrics};
 }
 
+ClassifierMetrics evaluate(const SupportModel& model, const TrainingTable& table) {
+  Part part;
+  for (const TrainingRow& r : table.rows) part.add(r);
+  return classifierMetrics(model.probabilities(part.x), part.y);
+}
+
 nlohmann::json learnReportJson(const LearnResult& result, const LearnOptions& options, const std::string& data,
-                               const std::string& model_file) {
+                               const std::string& model_file, const nlohmann::json& held_out) {
   nlohmann::json grid = nlohmann::json::array();
   for (const GridPoint& g : result.grid)
     grid.push_back({{"params", g.params}, {"cv_log_loss", g.cv_log_loss}, {"cv_accuracy", g.cv_accuracy}});
@@ -154,7 +160,8 @@ nlohmann::json learnReportJson(const LearnResult& result, const LearnOptions& op
           {"train_rows", result.train_rows},
           {"grid", grid},
           {"params", result.grid[result.best].params},
-          {"test", metricsJson(result.test)}};
+          {"test", metricsJson(result.test)},
+          {"held_out", held_out}};
 }
 
 }  // namespace unpile

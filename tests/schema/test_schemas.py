@@ -153,6 +153,25 @@ class Outputs:
             return self.file("agree.json", "agree", "dataset/index.json", "--oracle-dir", "oracles", *SHORT)
         return self.once("agreement", make)
 
+    def learning_csv(self):
+        """A synthetic dataset CSV (unpile dataset's columns) of 12 piles, label h_x < h_y."""
+        def make():
+            header = ("pile,kind,set,x,y,sigma,d,h_x,h_y,bb_xmin,bb_ymin,bb_zmin,bb_xmax,bb_ymax,bb_zmax,"
+                      "dbaf_x_xm,dbaf_x_xp,dbaf_x_ym,dbaf_x_yp,dbaf_x_zm,dbaf_x_zp,"
+                      "dbaf_y_xm,dbaf_y_xp,dbaf_y_ym,dbaf_y_yp,dbaf_y_zm,dbaf_y_zp,label")
+            rows = [header]
+            for k in range(240):
+                f = [((k * 7919 + j * 104729) % 1000) / 1000 for j in range(20)]
+                rows.append(f"p{k % 12},box,0,A,B,0.1,0.25," + ",".join(map(str, f)) + f",{int(f[0] < f[1])}")
+            (self.dir / "learn.csv").write_text("\n".join(rows) + "\n")
+        return self.once("learning_csv", make)
+
+    def learned(self, *extra):
+        self.learning_csv()
+        unpile("learn", "learn.csv", "--model", "gbdt", "--out", "learned.model", "--report", "learn.json",
+               "--folds", 2, *extra, cwd=self.dir)
+        return json.loads((self.dir / "learn.json").read_text())
+
     def scan(self):
         def make():
             unpile("scan", EXAMPLES / "boxes20_truth.json", "--sensor", "kinect", "--resolution-scale", 0.1,
@@ -206,6 +225,8 @@ REPORTS = [
     ("scan --no-noise --no-visibility", "scan.schema.json",
      lambda o: o.stdout("scan", TRUTH, "--resolution-scale", 0.1, "--no-noise", "--no-visibility")),
     ("scan --scene-out", "scene.schema.json", lambda o: (o.scan(), json.loads((o.dir / "scanned.json").read_text()))[1]),
+    ("learn", "learn.schema.json", lambda o: o.learned()),
+    ("learn --test", "learn.schema.json", lambda o: o.learned("--test", "learn.csv")),
 ]
 MAKERS = {what: make for what, _, make in REPORTS}
 
@@ -256,6 +277,9 @@ def _delete(path):
 
 COMPOUND = {"type": "compound", "parts": [{"type": "box", "size": [1, 1, 1]}]}
 WRONG = [
+    ("learn: unknown learner", "learn.schema.json", "learn", _set(["learner"], "knn")),
+    ("learn: accuracy above 1", "learn.schema.json", "learn", _set(["test", "accuracy"], 1.5)),
+    ("learn: no held_out", "learn.schema.json", "learn", _delete(["held_out"])),
     ("object without id", "scene.schema.json", "perturb", _delete(["objects", 0, "id"])),
     ("empty id", "scene.schema.json", "perturb", _set(["objects", 0, "id"], "")),
     ("orientation of 3 numbers", "scene.schema.json", "perturb", _set(["objects", 0, "pose", "orientation"], [0, 0, 1])),

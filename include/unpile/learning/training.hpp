@@ -50,8 +50,11 @@ struct LearnResult {
 // folds + 1 piles, or a training part with only one label).
 LearnResult learnSupportModel(const TrainingTable& table, const LearnOptions& options, const std::string& name);
 
-// The learn report (docs/format.md, "learn report").
+// The model's metrics on other rows (held-out piles of their own).
+ClassifierMetrics evaluate(const SupportModel& model, const TrainingTable& table);
+
+// The learn report (docs/format.md, "learn report"); `held_out` when --test was given.
 nlohmann::json learnReportJson(const LearnResult& result, const LearnOptions& options, const std::string& data,
-                               const std::string& model_file);
+                               const std::string& model_file, const nlohmann::json& held_out = nullptr);
 
 }  // namespace unpile
