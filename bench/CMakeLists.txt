@@ -16,3 +16,7 @@ target_link_libraries(analysis_bench PRIVATE unpile::decision unpile::io unpile:
 # Simulation: generating and settling piles; oracle time per removal next to analyze's (docs/benchmarks.md).
 add_executable(simulation_bench simulation_bench.cpp)
 target_link_libraries(simulation_bench PRIVATE unpile::simulation benchmark::benchmark_main)
+
+# Pair features and support probabilities of a 5-object set from a 300k-point cloud (docs/benchmarks.md).
+add_executable(learning_bench learning_bench.cpp)
+target_link_libraries(learning_bench PRIVATE unpile::learning benchmark::benchmark_main)

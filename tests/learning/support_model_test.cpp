@@ -9,6 +9,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 namespace unpile {
 namespace {
@@ -49,7 +50,7 @@ nlohmann::json hyperGridForTest(Learner learner) {
   switch (learner) {
     case Learner::rf: return {{"trees", 50}, {"max_depth", 8}, {"min_samples", 2}};
     case Learner::svm: return {{"C", 10.0}, {"gamma", 0.05}};
-    case Learner::mlp: return {{"iterations", 100}, {"learning_rate", 0.01}};
+    case Learner::mlp: return {{"iterations", 100}, {"learning_rate", 0.05}};
     case Learner::gbdt: return {{"rounds", 50}, {"max_depth", 3}, {"eta", 0.3}};
   }
   return {};
@@ -134,6 +135,14 @@ TEST_F(ModelFile, WrongOrCorruptFilesAreInputErrorsNamingTheFile) {
   } catch (const InputError& e) {
     EXPECT_EQ(std::string(e.what()), missing + ": cannot open the model file");
   }
+}
+
+TEST(ShippedModel, IsTheCommittedModelFile) {
+  std::ifstream in(std::string(UNPILE_TEST_DATA) + "/../../data/models/default.model", std::ios::binary);
+  const std::string file((std::istreambuf_iterator<char>(in)), {});
+  ASSERT_FALSE(file.empty());
+  EXPECT_EQ(SupportModel::shippedDefault().toBytes(), file);
+  EXPECT_EQ(SupportModel::shippedDefault().learner(), Learner::gbdt);
 }
 
 TEST(ShippedModel, PredictsEveryOrderedPairOfTheDetectedObjects) {
