@@ -32,12 +32,8 @@ struct DatasetArgs {
 
 // supports[i]: the objects whose label says object i supports them.
 std::vector<std::vector<int>> pileLabels(const DatasetArgs& a, const std::string& path, const SceneDocument& doc) {
+  if (a.labels == "analysis") return analyzeScene(doc.scene).support.supports;
   std::vector<std::vector<int>> supports(doc.scene.objects.size());
-  if (a.labels == "analysis") {
-    AnalysisOptions analysis;
-    analysis.support.threads = 0;
-    return analyzeScene(doc.scene, analysis).support.supports;
-  }
   for (const RemovalOutcome& r : oracleOf(path, doc, OracleOptions{}, a.oracle_dir).removals)
     supports[r.removed] = r.moved;
   return supports;
