@@ -20,7 +20,7 @@ Scene fiveBoxes() {
   scene.objects.push_back(floor);
   for (int k = 0; k < 5; ++k) {
     SceneObject o;
-    o.id = "B" + std::to_string(k);
+    o.id = std::string("B").append(std::to_string(k));
     o.shape = Shape(ConvexPolyhedron::box(Vec3(0.4, 0.4, 0.4)));
     o.X_WO.translation() = Vec3(0.5 * (k % 3), 0.0, 0.2 + 0.4 * (k / 3));
     scene.objects.push_back(o);

@@ -101,8 +101,8 @@ class LearnCli : public Cli {
       for (int k = 0; k < 20; ++k) {
         std::vector<double> f(20);
         for (double& v : f) v = next();
-        csv += "p" + std::to_string(pile) + ",box,0,A,B,0.1,0.25";
-        for (double v : f) csv += "," + std::to_string(v);
+        csv += std::string("p").append(std::to_string(pile)).append(",box,0,A,B,0.1,0.25");
+        for (double v : f) csv.append(",").append(std::to_string(v));
         csv += f[0] < f[1] ? ",1\n" : ",0\n";
       }
     return write("data.csv", csv);
