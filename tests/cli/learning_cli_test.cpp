@@ -76,6 +76,29 @@ TEST_F(LearningCli, DatasetRowsArePairsOfVisibleObjectsLabelledByAnalyze) {
   EXPECT_NE(slurp(path("d.csv")), slurp(path("f.csv")));
 }
 
+// Oracle labels: "y moved when x was removed", from the oracle reports that
+// dataset writes into --oracle-dir and reads back on the next run.
+TEST_F(LearningCli, OracleLabelsAreWhatMovedInTheStoredOracleReports) {
+  ASSERT_EQ(run("generate --count 1 --kind box --objects 12 --container pallet --out-dir one --threads 1").status, 0);
+  const std::string args = "dataset --piles one --detected 4 --sets-per-pile 3 --resolution-scale 0.25 --labels oracle "
+                           "--oracle-dir oracles --out ";
+  Result r = run(args + "o.csv");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json oracle = nlohmann::json::parse(slurp(path("oracles/box-000001.oracle.json")));
+  std::set<std::pair<std::string, std::string>> moved;
+  for (const auto& removal : oracle["removals"])
+    for (const auto& y : removal["moved"]) moved.insert({removal["removed"].get<std::string>(), y.get<std::string>()});
+  const std::vector<std::string> rows = lines(slurp(path("o.csv")));
+  ASSERT_GT(rows.size(), 1u);
+  for (std::size_t k = 1; k < rows.size(); ++k) {
+    const std::vector<std::string> c = cells(rows[k]);
+    EXPECT_EQ(c.back(), moved.count({c[3], c[4]}) ? "1" : "0") << rows[k];
+  }
+  r = run(args + "p.csv");  // the stored reports again: the same rows
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(slurp(path("o.csv")), slurp(path("p.csv")));
+}
+
 TEST_F(LearningCli, DatasetBadInputExitsTwoAndWritesNothing) {
   fs::create_directories(path("empty"));
   Result r = run("dataset --piles empty --out d.csv");
