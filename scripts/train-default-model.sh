@@ -3,8 +3,8 @@
 #   scripts/train-default-model.sh [UNPILE] [WORK_DIR]
 # UNPILE: the unpile program (default build/bin/unpile); WORK_DIR: where the
 # piles, the dataset and the report go (default build/default-model). About
-# 10 minutes on one core, most of it generating the piles; run again with the
-# same WORK_DIR it keeps the piles it has (generate --resume).
+# 2-3 minutes of one core's time, most of it generating the piles; run again
+# with the same WORK_DIR it keeps the piles it has (generate --resume).
 #
 # 60 piles (15 seeds x box, cylinder, barrel, mix) of 20 to 30 objects on a
 # pallet, stacked so that the visible layer holds supports; 8 sets of 5
