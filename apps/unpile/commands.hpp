@@ -31,5 +31,7 @@ Action addAgree(CLI::App& app);
 Action addScan(CLI::App& app);
 Action addView(CLI::App& app);
 Action addExport(CLI::App& app);
+Action addDataset(CLI::App& app);
+Action addLearn(CLI::App& app);
 
 }  // namespace unpile::cli

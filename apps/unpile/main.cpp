@@ -62,6 +62,10 @@ int main(int argc, char** argv) {
       unpile::cli::addAgree);
   add("scan", "simulated range scan (kinect, sr4000, fotonic-b70, lms200-tilt, ideal, custom): point cloud, "
       "visible fraction of each object", unpile::cli::addScan);
+  add("dataset", "training rows for support classifiers: incomplete sets drawn from the visible layer of "
+      "generated piles, pair features (thesis eq. 5.16), SUPP labels", unpile::cli::addDataset);
+  add("learn", "train a support classifier (rf, svm, mlp, gbdt) on a dataset CSV: model file and test metrics",
+      unpile::cli::addLearn);
   add("export", "the scene for MuJoCo (MJCF), ROS (URDF) or mesh tools (OBJ)", unpile::cli::addExport);
   add("view", "the pile in 3D as one HTML page: colours by removal cost, contacts, support arrows, the plan "
       "step by step, the cloud", unpile::cli::addView);
