@@ -38,7 +38,7 @@ find_package(TBB REQUIRED)
 find_package(embree 3 REQUIRED)
 
 # One target per module: core <- geometry <- scene <- {io, refine, contacts};
-# contacts <- statics <- decision.
+# contacts <- statics <- decision; core <- worlds.
 # Each module is installed and exported as unpile::<name> (cmake/unpileConfig.cmake.in).
 function(unpile_module name)
   cmake_parse_arguments(M "" "" "SOURCES;PUBLIC;PRIVATE" ${ARGN})
@@ -93,6 +93,12 @@ unpile_module(decision
   SOURCES src/decision/decision.cpp src/decision/plan.cpp
   PUBLIC unpile::statics)
 
+# Possible worlds of support relations and the expected-cost decision (thesis §5.3.3, §5.4).
+unpile_module(worlds
+  SOURCES src/worlds/possible_worlds.cpp src/worlds/support_matrix.cpp src/worlds/exact_worlds.cpp
+          src/worlds/world_sampler.cpp src/worlds/expected_cost.cpp
+  PUBLIC unpile::core)
+
 # Simulated range scans (thesis Table 3.1 sensors) by ray casting with Embree 3.
 unpile_module(sensing
   SOURCES src/sensing/sensor.cpp src/sensing/scan.cpp src/sensing/cloud_io.cpp
@@ -116,7 +122,7 @@ add_library(unpile INTERFACE)
 add_library(unpile::unpile ALIAS unpile)
 target_link_libraries(unpile INTERFACE unpile::geometry unpile::scene unpile::io unpile::refine
                                        unpile::contacts unpile::statics unpile::decision unpile::report unpile::sensing
-                                       unpile::simulation)
+                                       unpile::simulation unpile::worlds)
 install(TARGETS unpile EXPORT unpileTargets)
 install(DIRECTORY include/unpile TYPE INCLUDE)
 install(FILES LICENSE README.md TYPE DOC)

@@ -12,7 +12,7 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/unpileConfig.cmake ${CMAKE_CURRENT_BIN
 
 # Static archives are listed dependents first, so a plain `-l` order links.
 set(UNPILE_PC_LIBS "")
-foreach(module simulation sensing report decision statics contacts refine io scene geometry)
+foreach(module simulation sensing report worlds decision statics contacts refine io scene geometry)
   string(APPEND UNPILE_PC_LIBS " -lunpile_${module}")
 endforeach()
 file(RELATIVE_PATH UNPILE_PC_TO_PREFIX /prefix/${CMAKE_INSTALL_LIBDIR}/pkgconfig /prefix)

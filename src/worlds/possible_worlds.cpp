@@ -1,0 +1,89 @@
+#include <unpile/worlds/possible_worlds.hpp>
+
+#include "insertion_internal.hpp"
+
+#include <bit>
+#include <stdexcept>
+#include <string>
+
+namespace unpile {
+
+using worlds_internal::forEachInsertion;
+using worlds_internal::Relation;
+
+void World::set(int i, int j, bool value) {
+  const std::uint64_t bit = std::uint64_t{1} << j;
+  supported[i] = value ? supported[i] | bit : supported[i] & ~bit;
+}
+
+int World::cost(int i) const { return std::popcount(supported[i]); }
+
+bool isConsistent(const World& world) {
+  const int n = world.size();
+  for (int x = 0; x < n; ++x) {
+    if ((world.supported[x] >> x) & 1U) throw std::invalid_argument("a world holds no SUPP(X, X)");
+    for (std::uint64_t m = world.supported[x]; m; m &= m - 1) {
+      const int y = std::countr_zero(m);
+      // SUPP(x, y) and SUPP(y, z), z != x, must give SUPP(x, z).
+      const std::uint64_t through_y = world.supported[y] & ~(std::uint64_t{1} << x);
+      if (through_y & ~world.supported[x]) return false;
+    }
+  }
+  return true;
+}
+
+namespace {
+
+void checkExactSize(int n) {
+  if (n < 0 || n > kMaxExactObjects)
+    throw std::invalid_argument("consistent worlds are enumerated for 0 to " + std::to_string(kMaxExactObjects) +
+                                " objects, not " + std::to_string(n));
+}
+
+std::uint64_t countFrom(const Relation& r, int k, int n) {
+  std::uint64_t count = 0;
+  if (k + 1 == n) {
+    forEachInsertion(r, k, [&](std::uint64_t, std::uint64_t) { ++count; });
+    return count;
+  }
+  forEachInsertion(r, k, [&](std::uint64_t D, std::uint64_t U) {
+    Relation next = r;
+    next.insert(k, D, U);
+    count += countFrom(next, k + 1, n);
+  });
+  return count;
+}
+
+void listFrom(const Relation& r, int k, int n, std::vector<World>& worlds) {
+  if (k == n) {
+    World& w = worlds.emplace_back(n);
+    for (int i = 0; i < n; ++i) w.supported[i] = r.supported[i];
+    return;
+  }
+  forEachInsertion(r, k, [&](std::uint64_t D, std::uint64_t U) {
+    Relation next = r;
+    next.insert(k, D, U);
+    listFrom(next, k + 1, n, worlds);
+  });
+}
+
+}  // namespace
+
+std::uint64_t allWorldCount(int n) {
+  checkExactSize(n);
+  return std::uint64_t{1} << (n * (n - 1));
+}
+
+std::uint64_t consistentWorldCount(int n) {
+  checkExactSize(n);
+  return n == 0 ? 1 : countFrom(Relation{}, 0, n);
+}
+
+std::vector<World> consistentWorlds(int n) {
+  checkExactSize(n);
+  std::vector<World> worlds;
+  listFrom(Relation{}, 0, n, worlds);
+  return worlds;
+}
+
+}  // namespace unpile
