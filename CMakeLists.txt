@@ -117,8 +117,8 @@ unpile_module(sensing
 
 # JSON reports and text summaries of refinement, analysis, plans and scans (CLI and Python share them).
 unpile_module(report
-  SOURCES src/report/reports.cpp src/report/scan_report.cpp
-  PUBLIC unpile::decision unpile::io unpile::refine unpile::sensing)
+  SOURCES src/report/reports.cpp src/report/scan_report.cpp src/report/decide_report.cpp
+  PUBLIC unpile::decision unpile::io unpile::refine unpile::sensing unpile::worlds)
 
 # Physics-settled piles, removal ground truth and agreement (Bullet, double build, margin 0).
 unpile_module(simulation

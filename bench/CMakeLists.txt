@@ -16,3 +16,7 @@ target_link_libraries(analysis_bench PRIVATE unpile::decision unpile::io unpile:
 # Simulation: generating and settling piles; oracle time per removal next to analyze's (docs/benchmarks.md).
 add_executable(simulation_bench simulation_bench.cpp)
 target_link_libraries(simulation_bench PRIVATE unpile::simulation benchmark::benchmark_main)
+
+# Possible worlds and the expected-cost decision: exact for N = 3..8, sampled at 10 and 20 (docs/benchmarks.md).
+add_executable(worlds_bench worlds_bench.cpp)
+target_link_libraries(worlds_bench PRIVATE unpile::worlds benchmark::benchmark_main)

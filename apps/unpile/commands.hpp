@@ -29,5 +29,7 @@ Action addAgree(CLI::App& app);
 Action addScan(CLI::App& app);
 Action addDataset(CLI::App& app);
 Action addLearn(CLI::App& app);
+Action addWorlds(CLI::App& app);
+Action addDecide(CLI::App& app);
 
 }  // namespace unpile::cli

@@ -57,6 +57,10 @@ int main(int argc, char** argv) {
       "generated piles, pair features (thesis eq. 5.16), SUPP labels", unpile::cli::addDataset);
   add("learn", "train a support classifier (rf, svm, mlp, gbdt) on a dataset CSV: model file and test metrics",
       unpile::cli::addLearn);
+  add("worlds", "how many possible worlds of support N detected objects have, and how many are consistent "
+      "(thesis Table 5.2)", unpile::cli::addWorlds);
+  add("decide", "the object of least expected cost to remove when only some objects are detected: P(SUPP) from "
+      "a support model, consistent possible worlds (thesis §5.3.3-5.4)", unpile::cli::addDecide);
 
   // The app takes no positional argument: the first that is not an option names the command.
   for (int k = 1; k < argc; ++k) {

@@ -153,6 +153,17 @@ class Outputs:
             return self.file("agree.json", "agree", "dataset/index.json", "--oracle-dir", "oracles", *SHORT)
         return self.once("agreement", make)
 
+    def probabilities(self):
+        """P(SUPP) for every ordered pair of STACK's objects, as decide --probabilities reads them."""
+        def make():
+            ids = ["A", "B", "C"]
+            pairs = [{"from": a, "to": b, "p": 0.9 if ids.index(a) < ids.index(b) else 0.2}
+                     for a in ids for b in ids if a != b]
+            path = self.dir / "probabilities.json"
+            path.write_text(json.dumps({"pairs": pairs}))
+            return path
+        return self.once("probabilities", make)
+
     def scan(self):
         def make():
             unpile("scan", EXAMPLES / "boxes20_truth.json", "--sensor", "kinect", "--resolution-scale", 0.1,
@@ -162,6 +173,7 @@ class Outputs:
 
 
 TRUTH, DETECTED, NOISY = (EXAMPLES / f"boxes20_{k}.json" for k in ("truth", "detected", "noisy"))
+STACK = DATA / "analysis" / "stack3.json"  # A under B under C
 SHORT = ("--duration", 0.5)  # short simulations: the reports' form is under test, not their answers
 
 # (what, schema, how to get it from Outputs)
@@ -206,6 +218,14 @@ REPORTS = [
     ("scan --no-noise --no-visibility", "scan.schema.json",
      lambda o: o.stdout("scan", TRUTH, "--resolution-scale", 0.1, "--no-noise", "--no-visibility")),
     ("scan --scene-out", "scene.schema.json", lambda o: (o.scan(), json.loads((o.dir / "scanned.json").read_text()))[1]),
+    ("worlds --objects 5", "worlds.schema.json", lambda o: o.stdout("worlds", "--objects", 5)),
+    ("decide --complete", "decide.schema.json", lambda o: o.stdout("decide", TRUTH, "--complete")),
+    ("decide --complete: cannot stand", "decide.schema.json", lambda o: o.stdout("decide", NOISY, "--complete")),
+    ("decide --probabilities", "decide.schema.json", lambda o: o.stdout("decide", STACK, "--probabilities", o.probabilities())),
+    ("decide --method sampled", "decide.schema.json",
+     lambda o: o.stdout("decide", STACK, "--probabilities", o.probabilities(), "--method", "sampled", "--samples", 200)),
+    ("decide --method drop-lowest", "decide.schema.json",
+     lambda o: o.stdout("decide", STACK, "--probabilities", o.probabilities(), "--method", "drop-lowest", "--keep", 2)),
 ]
 MAKERS = {what: make for what, _, make in REPORTS}
 
@@ -224,7 +244,8 @@ def test_reports_exercise_the_optional_fields(outputs):
     """The reports above reach the schemas' optional branches, so those are checked too."""
     made = {what: outputs.report(what) for what in MAKERS}
     text = {what: json.dumps(doc) for what, doc in made.items()}
-    for key in ("verified_moved", "undetermined_because", "hold", "note", "settle_lps", "displaced", "pairs"):
+    for key in ("verified_moved", "undetermined_because", "hold", "note", "settle_lps", "displaced", "pairs",
+                "standard_error", "marginal", "determined", "sampling"):
         assert any(f'"{key}"' in t for t in text.values()), key
     analyses = [doc for what, doc in made.items() if what.startswith("analyze")]
     assert {c["type"] for a in analyses for c in a["contacts"]} == {"face-face", "edge-face", "vertex-face", "edge-edge"}
@@ -232,6 +253,8 @@ def test_reports_exercise_the_optional_fields(outputs):
     assert {doc["outcome"] for what, doc in made.items() if what.startswith("plan")} >= {"complete", "cannot_stand"}
     assert made["refine named poses"]["objects"][0]["pose"]["position"].keys() == {"x", "y", "z"}
     assert made["scan --no-noise --no-visibility"]["objects"][0]["visible_fraction"] is None
+    assert made["decide --method drop-lowest"]["objects"][0]["expected_cost"] is None
+    assert {doc["case"] for what, doc in made.items() if what.startswith("decide")} == {"complete", "incomplete"}
 
 
 # --- the schemas reject what is wrong -------------------------------------------
@@ -301,6 +324,13 @@ WRONG = [
      _set(["total", "local", "pair_disagreements_by_cause", "fell"], 1)),
     ("visible fraction above 1", "scan.schema.json", "scan --report", _set(["objects", 0, "visible_fraction"], 1.5)),
     ("index pile of unknown kind", "index.schema.json", "generate --count 2 index.json", _set(["piles", 0, "kind"], "cube")),
+    ("worlds: all as a string", "worlds.schema.json", "worlds --objects 5", _set(["all"], "1048576")),
+    ("decide: unknown method", "decide.schema.json", "decide --probabilities", _set(["method"], "auto")),
+    ("decide: probability above 1", "decide.schema.json", "decide --probabilities", _set(["pairs", 0, "p"], 1.5)),
+    ("decide: sampled without sampling", "decide.schema.json", "decide --method sampled", _delete(["sampling"])),
+    ("decide: complete of two worlds", "decide.schema.json", "decide --complete", _set(["worlds"], 2)),
+    ("decide: negative expected cost", "decide.schema.json", "decide --probabilities",
+     _set(["objects", 0, "expected_cost"], -0.5)),
     ("generated pile without settling", "generate.schema.json", "generate", _delete(["generation", "settling"])),
 ]
 
