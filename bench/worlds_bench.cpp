@@ -26,9 +26,6 @@ void BM_CountConsistentWorlds(benchmark::State& state) {
   std::uint64_t count = 0;
   for (auto _ : state) benchmark::DoNotOptimize(count = consistentWorldCount(n));
   state.counters["worlds"] = static_cast<double>(count);
-  state.counters["ns_per_world"] =
-      benchmark::Counter(static_cast<double>(count) * 1e-9, benchmark::Counter::kIsIterationInvariantRate |
-                                                                benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_CountConsistentWorlds)->DenseRange(3, 7)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_CountConsistentWorlds)->Arg(8)->Iterations(1)->Unit(benchmark::kMillisecond);

@@ -7,7 +7,10 @@
 
 #include "cli_fixture.hpp"
 
+#include <fstream>
+#include <sstream>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -174,6 +177,73 @@ TEST_F(Cli, DecideRefusesACloudThatDoesNotMatch) {
   EXPECT_EQ(r.status, 2) << r.err;
   EXPECT_NE(r.err.find("missing.pcd"), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(path("d.json")));
+}
+
+// The learned path end to end: generated piles, a dataset, a random forest, the
+// scan of a pile cut down to five seen objects, decide with the model. The
+// dataset's labels are replaced by a height rule (the lower supports the higher)
+// so that the forest trains on any draw: what the labels mean is the dataset's
+// business, here the plumbing of decide is under test.
+TEST_F(Cli, DecideWithALearnedModel) {
+  ASSERT_EQ(run("generate --count 6 --objects 25 --seed 1 --out-dir piles").status, 0);
+  Result r = run("dataset --piles piles --detected 5 --sets-per-pile 4 --resolution-scale 0.2 --out data.csv");
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::vector<std::string> rows = lines(unpile::test::slurp(path("data.csv")));
+  std::vector<std::string> header;
+  for (std::stringstream in(rows[0]); std::getline(in, header.emplace_back(), ',');) {}
+  header.pop_back();
+  const auto column = [&](const std::string& name) { return std::find(header.begin(), header.end(), name) - header.begin(); };
+  std::ofstream relabelled(path("heights.csv"));
+  relabelled << rows[0] << "\n";
+  for (std::size_t k = 1; k < rows.size(); ++k) {
+    std::vector<std::string> cells;
+    for (std::stringstream in(rows[k]); std::getline(in, cells.emplace_back(), ',');) {}
+    cells.pop_back();
+    cells[column("label")] = std::stod(cells[column("h_x")]) + 0.1 < std::stod(cells[column("h_y")]) ? "1" : "0";
+    for (std::size_t c = 0; c < cells.size(); ++c) relabelled << (c ? "," : "") << cells[c];
+    relabelled << "\n";
+  }
+  relabelled.close();
+  r = run("learn heights.csv --model rf --out rf.model --report learn.json");
+  ASSERT_EQ(r.status, 0) << r.err;
+
+  r = run("scan piles/box-000001.json --resolution-scale 0.2 --out cloud.pcd --scene-out scanned.json --report scan.json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  // Five movable objects the scan saw, with the static ones: a detected set.
+  const json scan = json::parse(unpile::test::slurp(path("scan.json")));
+  std::vector<std::string> seen;
+  for (const json& o : scan["objects"])
+    if (!o["static"].get<bool>() && o["points"].get<int>() > 0 && seen.size() < 5) seen.push_back(o["id"]);
+  ASSERT_EQ(seen.size(), 5u);
+  json scene = json::parse(unpile::test::slurp(path("scanned.json")));
+  json kept = json::array();
+  for (const json& o : scene["objects"])
+    if (o.value("static", false) || std::find(seen.begin(), seen.end(), o["id"]) != seen.end()) kept.push_back(o);
+  scene["objects"] = kept;
+  write("seen.json", scene.dump());
+
+  r = run("decide seen.json --model rf.model --out d.json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json d = json::parse(unpile::test::slurp(path("d.json")));
+  EXPECT_EQ(d["source"], "model");
+  EXPECT_EQ(d["method"], "exact");
+  EXPECT_EQ(d["worlds"], 6942);
+  EXPECT_EQ(d["pairs"].size(), 20u);
+  EXPECT_EQ(d["objects"].size(), 5u);
+  for (const json& pair : d["pairs"]) EXPECT_TRUE(pair["p"] >= 0.0 && pair["p"] <= 1.0) << pair;
+  // The model's probabilities, given back as a file, make the same decision.
+  r = run("decide seen.json --probabilities d.json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json again = r.outJson();
+  EXPECT_EQ(again["objects"], d["objects"]);
+  EXPECT_EQ(again["choice"], d["choice"]);
+
+  write("bad.model", "not a model\n");
+  r = run("decide seen.json --model bad.model --out e.json");
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_EQ(lines(r.err).size(), 1u) << r.err;
+  EXPECT_NE(r.err.find("bad.model"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(path("e.json")));
 }
 
 }  // namespace
