@@ -148,6 +148,8 @@ int decideIncomplete(const DecideArgs& a, const SceneDocument& doc) {
   } else {
     const Vec3List cloud_W = sceneCloud(doc);
     const SupportProbabilities predicted = supportModel(a, doc).predict(doc.scene, cloud_W);
+    if (predicted.ids != ids || predicted.p.size() != static_cast<std::size_t>(n) * n)
+      throw std::logic_error("the support model did not answer for the scene's movable objects in scene order");
     probabilities = SupportMatrix(n, 0.0);
     probabilities.p = predicted.p;
     source = "model";

@@ -40,7 +40,7 @@ enum class DecisionMethod {
 };
 std::string toString(DecisionMethod method);  // "auto", "exact", "sampled", "drop-lowest"
 
-// Exact sums at 8 objects take seconds (642779354 worlds, docs/benchmarks.md), at 7 a tenth of one.
+// Exact sums at 8 objects take about 8 s (642779354 worlds, docs/benchmarks.md), at 7 about 0.1 s.
 inline constexpr int kAutoExactObjects = 7;
 
 struct RemovalOptions {
