@@ -12,11 +12,7 @@ function(unpile_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-<<<<<<< HEAD
-foreach(module core geometry scene io refine cli contacts statics decision sensing simulation worlds)
-=======
-foreach(module core geometry scene io refine cli contacts statics decision sensing simulation learning)
->>>>>>> learning
+foreach(module core geometry scene io refine cli contacts statics decision sensing simulation learning worlds)
   file(GLOB ${module}_sources CONFIGURE_DEPENDS ${module}/*_test.cpp)
 endforeach()
 # The parallel loop is private to the modules (src/core/parallel.hpp): its test reaches into src.
