@@ -180,7 +180,8 @@ TEST_F(Cli, DecideRefusesACloudThatDoesNotMatch) {
 }
 
 // The learned path end to end: generated piles, a dataset, a random forest, the
-// scan of a pile cut down to five seen objects, decide with the model. The
+// scan of a pile cut down to five seen objects, decide with the model (and with
+// the shipped one). The
 // dataset's labels are replaced by a height rule (the lower supports the higher)
 // so that the forest trains on any draw: what the labels mean is the dataset's
 // business, here the plumbing of decide is under test.
@@ -237,6 +238,14 @@ TEST_F(Cli, DecideWithALearnedModel) {
   const json again = r.outJson();
   EXPECT_EQ(again["objects"], d["objects"]);
   EXPECT_EQ(again["choice"], d["choice"]);
+
+  // Without --model: the model shipped with unpile.
+  r = run("decide seen.json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json shipped = r.outJson();
+  EXPECT_EQ(shipped["source"], "model");
+  EXPECT_EQ(shipped["pairs"].size(), 20u);
+  EXPECT_EQ(shipped["worlds"], 6942);
 
   write("bad.model", "not a model\n");
   r = run("decide seen.json --model bad.model --out e.json");
