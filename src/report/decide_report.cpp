@@ -1,7 +1,5 @@
 #include <unpile/report/decide_report.hpp>
 
-#include <algorithm>
-
 namespace unpile {
 
 using nlohmann::json;

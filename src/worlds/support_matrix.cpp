@@ -2,8 +2,6 @@
 
 #include <unpile/core/error.hpp>
 
-#include <cmath>
-
 namespace unpile {
 
 SupportMatrix SupportMatrix::submatrix(const std::vector<int>& keep) const {

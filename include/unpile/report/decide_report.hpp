@@ -1,6 +1,6 @@
 #pragma once
 // The reports of `unpile worlds` and `unpile decide` (docs/format.md, "worlds
-// report", "decide report"), shared by the CLI and the Python module.
+// report", "decide report").
 #include <unpile/decision/decision.hpp>
 #include <unpile/worlds/expected_cost.hpp>
 
