@@ -48,7 +48,7 @@ find_path(XGBOOST_INCLUDE_DIR xgboost/c_api.h REQUIRED)
 find_library(XGBOOST_LIBRARY xgboost REQUIRED)
 
 # One target per module: core <- geometry <- scene <- {io, refine, contacts};
-# contacts <- statics <- decision.
+# contacts <- statics <- decision; core <- worlds.
 # Each module is installed and exported as unpile::<name> (cmake/unpileConfig.cmake.in).
 function(unpile_module name)
   cmake_parse_arguments(M "" "" "SOURCES;PUBLIC;PRIVATE" ${ARGN})
@@ -108,6 +108,12 @@ unpile_module(decision
   SOURCES src/decision/decision.cpp src/decision/plan.cpp
   PUBLIC unpile::statics)
 
+# Possible worlds of support relations and the expected-cost decision (thesis §5.3.3, §5.4).
+unpile_module(worlds
+  SOURCES src/worlds/possible_worlds.cpp src/worlds/support_matrix.cpp src/worlds/exact_worlds.cpp
+          src/worlds/world_sampler.cpp src/worlds/expected_cost.cpp
+  PUBLIC unpile::core)
+
 # Simulated range scans (thesis Table 3.1 sensors) by ray casting with Embree 3.
 unpile_module(sensing
   SOURCES src/sensing/sensor.cpp src/sensing/scan.cpp src/sensing/cloud_io.cpp
@@ -117,7 +123,8 @@ unpile_module(sensing
 # JSON reports and text summaries of refinement, analysis, plans and scans (CLI and Python share them).
 unpile_module(report
   SOURCES src/report/reports.cpp src/report/scan_report.cpp src/report/support_graph.cpp
-  PUBLIC unpile::decision unpile::io unpile::refine unpile::sensing)
+          src/report/decide_report.cpp
+  PUBLIC unpile::decision unpile::io unpile::refine unpile::sensing unpile::worlds)
 
 # Physics-settled piles, removal ground truth and agreement (Bullet, double build, margin 0).
 unpile_module(simulation
@@ -158,7 +165,7 @@ add_library(unpile INTERFACE)
 add_library(unpile::unpile ALIAS unpile)
 target_link_libraries(unpile INTERFACE unpile::geometry unpile::scene unpile::io unpile::refine
                                        unpile::contacts unpile::statics unpile::decision unpile::report unpile::sensing
-                                       unpile::simulation unpile::exchange unpile::learning)
+                                       unpile::simulation unpile::exchange unpile::learning unpile::worlds)
 install(TARGETS unpile EXPORT unpileTargets)
 install(DIRECTORY include/unpile TYPE INCLUDE)
 install(FILES LICENSE README.md TYPE DOC)

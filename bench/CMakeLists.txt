@@ -20,3 +20,7 @@ target_link_libraries(simulation_bench PRIVATE unpile::simulation benchmark::ben
 # Pair features and support probabilities of a 5-object set from a 300k-point cloud (docs/benchmarks.md).
 add_executable(learning_bench learning_bench.cpp)
 target_link_libraries(learning_bench PRIVATE unpile::learning benchmark::benchmark_main)
+
+# Possible worlds and the expected-cost decision: exact for N = 3..8, sampled at 10 and 20 (docs/benchmarks.md).
+add_executable(worlds_bench worlds_bench.cpp)
+target_link_libraries(worlds_bench PRIVATE unpile::worlds benchmark::benchmark_main)

@@ -33,5 +33,7 @@ Action addView(CLI::App& app);
 Action addExport(CLI::App& app);
 Action addDataset(CLI::App& app);
 Action addLearn(CLI::App& app);
+Action addWorlds(CLI::App& app);
+Action addDecide(CLI::App& app);
 
 }  // namespace unpile::cli

@@ -69,6 +69,10 @@ int main(int argc, char** argv) {
   add("export", "the scene for MuJoCo (MJCF), ROS (URDF) or mesh tools (OBJ)", unpile::cli::addExport);
   add("view", "the pile in 3D as one HTML page: colours by removal cost, contacts, support arrows, the plan "
       "step by step, the cloud", unpile::cli::addView);
+  add("worlds", "how many possible worlds of support N detected objects have, and how many are consistent "
+      "(thesis Table 5.2)", unpile::cli::addWorlds);
+  add("decide", "the object of least expected cost to remove when only some objects are detected: P(SUPP) from "
+      "a support model, consistent possible worlds (thesis §5.3.3-5.4)", unpile::cli::addDecide);
 
   // The app takes no positional argument: the first that is not an option names the command.
   for (int k = 1; k < argc; ++k) {
