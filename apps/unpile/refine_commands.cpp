@@ -68,7 +68,7 @@ Action addRefine(CLI::App& app) {
     RefineOptions opts = *options;
     opts.method = refineMethodFromString(*method);
     const RefineResult result = refine(doc.scene, opts);
-    nlohmann::json refined = sceneJson(doc, applyTranslations(doc.scene, result.translations));
+    nlohmann::json refined = relocated(sceneJson(doc, applyTranslations(doc.scene, result.translations)), doc, *out);
     refined["refinement"] = refinementJson(result);
     if (*summary) {
       if (!out->empty()) writeJson(refined, *out);  // first: a failing --out prints no summary
@@ -101,7 +101,7 @@ Action addPerturb(CLI::App& app) {
   app.add_option("--seed", options->seed, "random seed")->check(seedValue());
   return [=] {
     const SceneDocument doc = loadScene(*scene);
-    writeJson(sceneJson(doc, perturb(doc.scene, *options)), *out);
+    writeJson(relocated(sceneJson(doc, perturb(doc.scene, *options)), doc, *out), *out);
     return 0;
   };
 }

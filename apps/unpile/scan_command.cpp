@@ -186,7 +186,7 @@ Action addScan(CLI::App& app) {
       writeText(encodeCloud(cloud, *format, !a->ascii, header), a->out);
     }
     if (!a->scene_out.empty()) {
-      json scene_json = sceneJson(doc, doc.scene);
+      json scene_json = relocated(sceneJson(doc, doc.scene), doc, a->scene_out);
       const std::filesystem::path base = std::filesystem::absolute(a->scene_out).parent_path();
       scene_json["cloud"] = std::filesystem::absolute(a->out).lexically_relative(base).generic_string();
       writeJson(scene_json, a->scene_out);

@@ -135,7 +135,7 @@ void bindScene(py::module_& m) {
       .def("to_json", [](const PyScene& s) { return toPython(sceneJson(s.doc(), s.doc().scene)); },
            "The scene file as a dict (unknown fields kept).")
       .def("save", [](const PyScene& s, const std::filesystem::path& path) {
-        writeJson(sceneJson(s.doc(), s.doc().scene), path.string());
+        writeJson(relocated(sceneJson(s.doc(), s.doc().scene), s.doc(), path.string()), path.string());
       }, py::arg("path"), "Write the scene file (whole or not at all).")
       .def("add_container", [](PyScene& s, const std::string& type, py::handle position) {
         json next = s.doc().json;

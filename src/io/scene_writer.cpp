@@ -35,6 +35,31 @@ nlohmann::json sceneJson(const SceneDocument& doc, const Scene& scene) {
   return out;
 }
 
+nlohmann::json relocated(nlohmann::json scene_json, const SceneDocument& doc, const std::string& destination) {
+  namespace fs = std::filesystem;
+  auto folderOf = [](const std::string& file) {
+    const fs::path folder = file.empty() || file == "-" ? fs::path(".") : fs::path(file).parent_path();
+    return fs::absolute(folder.empty() ? fs::path(".") : folder).lexically_normal();
+  };
+  const fs::path from = folderOf(doc.name), to = folderOf(destination);
+  if (from == to) return scene_json;  // names stay as the author wrote them
+  auto rename = [&](nlohmann::json& holder, const char* field) {
+    if (!holder.is_object() || !holder.contains(field) || !holder[field].is_string()) return;
+    const fs::path file = holder[field].get<std::string>();
+    if (file.is_relative()) holder[field] = (from / file).lexically_normal().lexically_relative(to).generic_string();
+  };
+  rename(scene_json, "cloud");
+  if (scene_json.contains("objects") && scene_json["objects"].is_array())
+    for (nlohmann::json& object : scene_json["objects"]) {
+      if (!object.is_object() || !object.contains("shape")) continue;
+      nlohmann::json& shape = object["shape"];
+      rename(shape, "file");
+      if (shape.is_object() && shape.contains("parts") && shape["parts"].is_array())
+        for (nlohmann::json& part : shape["parts"]) rename(part, "file");
+    }
+  return scene_json;
+}
+
 namespace {
 
 nlohmann::json positionJson(const Vec3& p) { return {p.x(), p.y(), p.z()}; }

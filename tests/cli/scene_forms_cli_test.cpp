@@ -6,6 +6,7 @@
 
 #include "cli_fixture.hpp"
 
+#include <filesystem>
 #include <string>
 
 namespace {
@@ -96,6 +97,36 @@ TEST_F(Cli, FieldOneEditFromAKnownOneIsWarnedAboutAndKept) {
   ASSERT_EQ(rewritten.status, 0) << rewritten.err;
   EXPECT_EQ(rewritten.outJson()["objects"][0]["frction"], 0.3);
   EXPECT_EQ(rewritten.outJson()["contianer"], scene["contianer"]);
+}
+
+}  // namespace
+
+namespace {
+
+// A scene written to another folder names its mesh files (and cloud) relative to
+// that folder, so it reads back as the original did; written beside the
+// original it keeps the author's names.
+TEST_F(Cli, WrittenScenesNameTheirFilesRelativeToWhereTheyAreWritten) {
+  namespace fs = std::filesystem;
+  const fs::path data = fs::path(UNPILE_TEST_DATA) / "io";
+  fs::create_directories(path("src"));
+  fs::create_directories(path("sub"));
+  fs::copy(data / "meshes", path("src/meshes"));
+  json scene = json::parse(slurp(data / "mesh_shapes.json"));
+  scene["cloud"] = "meshes/none.pcd";  // only renamed: perturb and validate do not read it
+  write("src/scene.json", scene.dump());
+
+  const unpile::test::Result perturbed = run("perturb src/scene.json --sigma-t 0.001 --seed 1 --out sub/noisy.json");
+  ASSERT_EQ(perturbed.status, 0) << perturbed.err;
+  const unpile::test::Result valid = run("validate sub/noisy.json");
+  EXPECT_EQ(valid.status, 0) << valid.err;
+  const json written = json::parse(slurp(path("sub/noisy.json")));
+  EXPECT_EQ(written["objects"][1]["shape"]["file"], "../src/meshes/box.obj");
+  EXPECT_EQ(written["cloud"], "../src/meshes/none.pcd");
+
+  const unpile::test::Result beside = run("perturb sub/noisy.json --seed 2 --out sub/again.json");
+  ASSERT_EQ(beside.status, 0) << beside.err;
+  EXPECT_EQ(json::parse(slurp(path("sub/again.json")))["objects"][1]["shape"]["file"], "../src/meshes/box.obj");
 }
 
 }  // namespace

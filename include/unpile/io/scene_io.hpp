@@ -38,6 +38,11 @@ nlohmann::json sceneJson(const SceneDocument& doc, const Scene& scene);
 // boxes are written as boxes, every other part as its convex vertices.
 nlohmann::json newSceneJson(const Scene& scene, bool iso20_container);
 
+// Scene JSON of `doc` as it is to be written to `destination` ("" or "-":
+// stdout, read from the working folder): the files it names relative to its own
+// folder (the cloud, mesh shapes and parts) renamed relative to the destination's.
+nlohmann::json relocated(nlohmann::json scene_json, const SceneDocument& doc, const std::string& destination);
+
 // Poses in the file's frame, for reports.
 Vec3 toFileFrame(const SceneDocument& doc, const Vec3& v_I);
 
