@@ -100,7 +100,8 @@ unpile_module(decision
 
 # Simulated range scans (thesis Table 3.1 sensors) by ray casting with Embree 3.
 unpile_module(sensing
-  SOURCES src/sensing/sensor.cpp src/sensing/scan.cpp src/sensing/cloud_io.cpp
+  SOURCES src/sensing/sensor.cpp src/sensing/scan.cpp src/sensing/cloud_io.cpp src/sensing/cloud_fields.cpp
+          src/sensing/pcd_read.cpp src/sensing/ply_read.cpp src/sensing/lzf.cpp
   PUBLIC unpile::scene
   PRIVATE embree TBB::tbb)
 

@@ -8,6 +8,7 @@
 #include <unpile/sensing/cloud_io.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <memory>
 
@@ -29,10 +30,13 @@ Vec3List sceneCloud(const SceneDocument& doc, int limit) {
   if (!std::filesystem::is_regular_file(path)) throw InputError(doc.name, "", "cloud", "no such file: " + path.string());
   std::vector<LabelledPoint> points;
   try {
-    points = readCloud(path.string());
+    points = readCloud(path.string()).points;
   } catch (const std::exception& e) {
     throw InputError(doc.name, "", "cloud", path.string() + ": " + e.what());
   }
+  std::erase_if(points, [](const LabelledPoint& p) {  // an organized cloud's rays without a return
+    return !std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z);
+  });
   const std::size_t stride = (points.size() + limit - 1) / limit;
   Vec3List out;
   for (std::size_t k = 0; k < points.size(); k += std::max<std::size_t>(stride, 1))

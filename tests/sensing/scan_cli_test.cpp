@@ -80,8 +80,8 @@ TEST_F(ScanCli, SameSeedSameBytes) {
     EXPECT_NE(slurp(a), slurp(c));
   }
   ASSERT_EQ(run(scene.string() + " --sensor sr4000 --seed 5 --ascii --out " + dir("t.pcd")), 0);
-  const auto ascii = unpile::readCloud(dir("t.pcd"));
-  const auto binary = unpile::readCloud(dir("a.pcd"));
+  const auto ascii = unpile::readCloud(dir("t.pcd")).points;
+  const auto binary = unpile::readCloud(dir("a.pcd")).points;
   ASSERT_EQ(ascii.size(), binary.size());
   for (std::size_t k = 0; k < ascii.size(); ++k) ASSERT_EQ(ascii[k].x, binary[k].x);
 }
@@ -101,7 +101,7 @@ TEST_F(ScanCli, ReportsWhatItSees) {
   int points = 0;
   for (const json& o : r["objects"]) points += o["points"].get<int>();
   EXPECT_EQ(points, r["points"].get<int>());
-  const auto cloud = unpile::readCloud(dir("k.pcd"));
+  const auto cloud = unpile::readCloud(dir("k.pcd")).points;
   EXPECT_EQ(static_cast<int>(cloud.size()), r["points"].get<int>());
   for (const auto& p : cloud) ASSERT_NE(r["objects"][p.label]["id"], "B1");
   const json with_cloud = json::parse(slurp(dir_ / "with_cloud.json"));
@@ -144,7 +144,7 @@ TEST_F(ScanCli, YUpSceneGivesTheSameCloudRotated) {
   const fs::path z = write("z.json", pile(false)), y = write("y.json", pile(true));
   ASSERT_EQ(run(z.string() + " --sensor fotonic-b70 --out " + dir("z.pcd")), 0) << slurp(dir_ / "err.txt");
   ASSERT_EQ(run(y.string() + " --sensor fotonic-b70 --out " + dir("y.pcd")), 0) << slurp(dir_ / "err.txt");
-  const auto a = unpile::readCloud(dir("z.pcd")), b = unpile::readCloud(dir("y.pcd"));
+  const auto a = unpile::readCloud(dir("z.pcd")).points, b = unpile::readCloud(dir("y.pcd")).points;
   ASSERT_EQ(a.size(), b.size());
   ASSERT_GT(a.size(), 1000u);
   for (std::size_t k = 0; k < a.size(); ++k) {  // (x, y, z) z-up is (x, z, -y) in the y-up file
