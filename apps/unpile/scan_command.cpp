@@ -15,6 +15,7 @@
 #include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <sstream>
@@ -24,11 +25,13 @@ namespace {
 
 using nlohmann::json;
 
+constexpr std::uint32_t kNoObject = std::numeric_limits<std::uint32_t>::max();  // label of an organized cloud's misses
+
 struct ScanArgs {
   std::string scene, out, report, scene_out;
   std::string sensor = "ideal";
   std::uint64_t seed = 1;
-  bool ascii = false, no_noise = false, no_dropout = false, no_visibility = false, static_visibility = false;
+  bool ascii = false, organized = false, no_noise = false, no_dropout = false, no_visibility = false, static_visibility = false;
   ScanStation station;
   std::vector<double> position, look_at, fov, resolution, noise, dropout_intensity;
   std::optional<double> max_range, min_range, reflectivity, resolution_scale;
@@ -88,6 +91,9 @@ Action addScan(CLI::App& app) {
   app.add_option("--report", a->report, "write the JSON report here instead of stdout");
   app.add_option("--scene-out", a->scene_out, "also write the scene with its \"cloud\" field set to --out");
   app.add_flag("--ascii", a->ascii, "ASCII cloud (default binary)");
+  app.add_flag("--organized", a->organized,
+               "organized cloud (pinhole sensors): COLS x ROWS points row by row from the top left, NaN x y z and "
+               "label 4294967295 where a ray returned nothing");
   app.add_option("--seed", a->seed, "seed of the range noise and dropout")->check(seedValue());
   app.add_flag("--no-noise", a->no_noise, "exact ranges");
   app.add_flag("--no-dropout", a->no_dropout, "every ray that hits within range returns");
@@ -140,6 +146,9 @@ Action addScan(CLI::App& app) {
       }
     }
     if (!a->scene_out.empty() && a->out.empty()) optionError("--scene-out", "needs --out, the cloud it refers to");
+    if (a->organized && a->out.empty()) optionError("--organized", "needs --out, the cloud to write");
+    if (a->organized && options.sensor.projection != Projection::pinhole)
+      optionError("--organized", "needs a pinhole sensor (a tilting scanner's rays are no image grid)");
 
     for (const std::string& output : {a->out, a->scene_out, a->report}) checkWritable(output);
     const SceneDocument doc = loadScene(a->scene);
@@ -169,14 +178,21 @@ Action addScan(CLI::App& app) {
     const Quat q_file = doc.q_IS.conjugate() * Quat(X_WS.linear());
     const Vec3 p_file = toFileFrame(doc, X_WS.translation());
     if (format) {
+      CloudHeader header;
       std::vector<LabelledPoint> cloud;
-      cloud.reserve(result.points.size());
+      if (a->organized) {
+        header.width = static_cast<std::size_t>(options.sensor.cols);
+        header.height = static_cast<std::size_t>(options.sensor.rows);
+        const float nan = std::numeric_limits<float>::quiet_NaN();
+        cloud.assign(header.width * header.height, {nan, nan, nan, kNoObject});
+      }
       for (const ScanPoint& p : result.points) {
         const Vec3 v = toFileFrame(doc, p.p_W);
-        cloud.push_back({static_cast<float>(v.x()), static_cast<float>(v.y()), static_cast<float>(v.z()),
-                         static_cast<std::uint32_t>(p.object)});
+        const LabelledPoint point{static_cast<float>(v.x()), static_cast<float>(v.y()), static_cast<float>(v.z()),
+                                  static_cast<std::uint32_t>(p.object)};
+        if (a->organized) cloud[static_cast<std::size_t>(p.ray)] = point;  // ray = row * cols + col
+        else cloud.push_back(point);
       }
-      CloudHeader header;
       header.viewpoint_position = p_file;
       header.viewpoint_orientation = q_file;
       std::ostringstream seed;

@@ -14,6 +14,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -107,6 +108,39 @@ TEST_F(ScanCli, ReportsWhatItSees) {
   const json with_cloud = json::parse(slurp(dir_ / "with_cloud.json"));
   EXPECT_EQ(with_cloud["cloud"], "k.pcd");
   EXPECT_EQ(with_cloud["objects"][1]["material"], "black");
+}
+
+// --organized: one point per ray in ray order, NaN and no label where nothing came
+// back; the same points as the plain cloud; the grid and the sensor pose read back.
+TEST_F(ScanCli, OrganizedCloudsHaveOnePointPerRay) {
+  const fs::path scene = write("pile.json", pile());
+  const std::string common = scene.string() + " --sensor kinect --resolution-scale 0.25 --no-visibility --out ";
+  ASSERT_EQ(run(common + dir("plain.ply")), 0) << slurp(dir_ / "err.txt");
+  for (const char* file : {"grid.pcd", "grid.ply"}) {
+    ASSERT_EQ(run(common + dir(file) + " --organized"), 0) << slurp(dir_ / "err.txt");
+    const json r = json::parse(slurp(dir_ / "out.json"));
+    const unpile::Cloud grid = unpile::readCloud(dir(file)), plain = unpile::readCloud(dir("plain.ply"));
+    EXPECT_EQ(grid.header.width, 160u);
+    EXPECT_EQ(grid.header.height, 120u);
+    ASSERT_EQ(grid.points.size(), r["rays"].get<std::size_t>());
+    std::vector<unpile::LabelledPoint> returned;
+    for (const auto& p : grid.points)
+      if (std::isnan(p.x)) EXPECT_EQ(p.label, 4294967295u);
+      else returned.push_back(p);
+    ASSERT_EQ(returned.size(), plain.points.size());
+    ASSERT_GT(returned.size(), 1000u);
+    for (std::size_t k = 0; k < returned.size(); ++k) {
+      ASSERT_EQ(returned[k].x, plain.points[k].x);
+      ASSERT_EQ(returned[k].label, plain.points[k].label);
+    }
+    const json& position = r["pose"]["position"];
+    EXPECT_NEAR(grid.header.viewpoint_position.x(), position[0].get<double>(), 1e-6);
+    EXPECT_NEAR(grid.header.viewpoint_position.z(), position[2].get<double>(), 1e-6);
+  }
+  EXPECT_EQ(run(scene.string() + " --sensor lms200-tilt --organized --out " + dir("never.pcd")), 2);
+  EXPECT_NE(slurp(dir_ / "err.txt").find("--organized"), std::string::npos);
+  EXPECT_EQ(run(scene.string() + " --organized"), 2);
+  EXPECT_FALSE(fs::exists(dir("never.pcd")));
 }
 
 TEST_F(ScanCli, BadInputExitsTwoAndWritesNothing) {
