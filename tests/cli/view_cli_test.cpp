@@ -167,6 +167,26 @@ TEST_F(Cli, ViewDrawsTheScenesCloudAndRejectsAMissingOne) {
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("scanned.json: field 'cloud': no such file"), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(path("missing.html")));
+  write("cloud.pcd", "VERSION 0.7\nFIELDS x y\nSIZE 4 4\nTYPE F F\nPOINTS 1\nDATA ascii\n1 2\n");
+  r = run("view scanned.json --out bad.html");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("scanned.json: field 'cloud': "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("cloud.pcd: point cloud: PCD has no x y z fields"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(path("bad.html")));
+}
+
+// An organized cloud's rays without a return (NaN) are not drawn.
+TEST_F(Cli, ViewLeavesOutTheMissesOfAnOrganizedCloud) {
+  ASSERT_EQ(run("scan " + stack3() + " --sensor ideal --resolution 40 30 --organized --out grid.ply --scene-out "
+                "scanned.json").status,
+            0);
+  const json report = json::parse(run("scan " + stack3() + " --sensor ideal --resolution 40 30 --no-visibility").out);
+  const Result r = run("view scanned.json --out pile.html");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json cloud = pageData(slurp(path("pile.html")))["cloud"];
+  EXPECT_EQ(cloud.size(), 3 * report["points"].get<std::size_t>());
+  EXPECT_LT(cloud.size(), 3u * 40 * 30);
+  for (const json& v : cloud) ASSERT_TRUE(v.is_number());
 }
 
 }  // namespace
