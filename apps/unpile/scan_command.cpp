@@ -97,12 +97,16 @@ Action addScan(CLI::App& app) {
   app.add_option("--seed", a->seed, "seed of the range noise and dropout")->check(seedValue());
   app.add_flag("--no-noise", a->no_noise, "exact ranges");
   app.add_flag("--no-dropout", a->no_dropout, "every ray that hits within range returns");
-  app.add_option("--distance", a->station.distance, "sensor distance outside the container door, m");
-  app.add_option("--height", a->station.height, "sensor height above the container floor, m (by default mid height)");
-  app.add_option("--position", a->position, "sensor position X Y Z in the scene's frame (overrides --distance, --height)")
+  app.add_option("--distance", a->station.distance,
+                 "door station: sensor distance outside the container door, m (default 0.5)");
+  app.add_option("--height", a->station.height,
+                 "door station: sensor height above the container floor, m (default mid height)");
+  app.add_option("--position", a->position,
+                 "sensor position X Y Z in the scene's frame (default: the door of an iso20 container, or 45 degrees "
+                 "above the front of a pile on a floor or pallet; overrides --distance, --height)")
       ->expected(3)
       ->check(between(-kMaxCoordinate, kMaxCoordinate));
-  app.add_option("--look-at", a->look_at, "point X Y Z the sensor looks at (default: straight into the container, +x)")
+  app.add_option("--look-at", a->look_at, "point X Y Z the sensor looks at (default: the centre of the pile's bounding box)")
       ->expected(3)
       ->check(between(-kMaxCoordinate, kMaxCoordinate));
   app.add_option("--projection", a->projection, "pinhole (camera) or tilting (nodding line scanner)")
@@ -155,7 +159,7 @@ Action addScan(CLI::App& app) {
     if (!a->position.empty()) a->station.position = Vec3(a->position[0], a->position[1], a->position[2]);
     if (!a->look_at.empty()) a->station.look_at = Vec3(a->look_at[0], a->look_at[1], a->look_at[2]);
     try {
-      options.X_WS = stationPose(doc, a->station);
+      options.X_WS = stationPose(doc, a->station, options.sensor);
     } catch (const std::invalid_argument& e) {
       optionError("--look-at", e.what());
     }

@@ -99,7 +99,8 @@ void bindScan(py::module_& m) {
 
   const ScanOptions d;
   m.def("scan", [](const PyScene& scene, const std::string& sensor, std::uint64_t seed, bool noise, bool dropout,
-                   double distance, double height, std::optional<std::vector<double>> position,
+                   std::optional<double> distance, std::optional<double> height,
+                   std::optional<std::vector<double>> position,
                    std::optional<std::vector<double>> look_at, std::optional<double> resolution_scale,
                    bool visibility, bool static_visibility, double surface_spacing, int threads) {
     const auto held = scene.shared();  // kept alive while the GIL is released, whatever other threads edit
@@ -107,7 +108,8 @@ void bindScan(py::module_& m) {
     ScanOptions options;
     options.sensor = sensorOf(sensor, resolution_scale);
     try {
-      options.X_WS = stationPose(doc, {distance, height, point(position, "position"), point(look_at, "look_at")});
+      options.X_WS = stationPose(doc, {distance, height, point(position, "position"), point(look_at, "look_at")},
+                                options.sensor);
     } catch (const std::invalid_argument& e) {
       badOption("scan", "look_at", e.what());
     }
@@ -129,13 +131,14 @@ void bindScan(py::module_& m) {
     }
     return report(doc, options, result);
   }, py::arg("scene"), py::arg("sensor") = "ideal", py::arg("seed") = d.seed, py::arg("noise") = d.noise,
-     py::arg("dropout") = d.dropout, py::arg("distance") = ScanStation{}.distance, py::arg("height") = ScanStation{}.height,
+     py::arg("dropout") = d.dropout, py::arg("distance") = py::none(), py::arg("height") = py::none(),
      py::arg("position") = py::none(), py::arg("look_at") = py::none(), py::arg("resolution_scale") = py::none(),
      py::arg("visibility") = d.visibility, py::arg("static_visibility") = d.static_visibility,
      py::arg("surface_spacing") = d.surface_spacing, py::arg("threads") = d.threads,
      "A simulated range scan (unpile scan): sensor ideal, kinect, sr4000, fotonic-b70 or lms200-tilt, at "
-     "`distance` outside the container door and `height` above its floor looking in, or at `position` "
-     "looking at `look_at` (scene frame).");
+     "the scan command's default station (the door of an iso20 container, above the front of a pile on a floor "
+     "or pallet), or `distance` (m, default 0.5) outside the container door and `height` above its floor, or "
+     "at `position`; looking at the pile's centre or at `look_at` (scene frame).");
 }
 
 }  // namespace unpile::python

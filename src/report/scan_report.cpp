@@ -1,19 +1,57 @@
 #include <unpile/report/scan_report.hpp>
 
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <optional>
 #include <stdexcept>
 
 namespace unpile {
 
-Isometry3 stationPose(const SceneDocument& doc, const ScanStation& station) {
-  Isometry3 X_WS = doorSensorPose(doc.container_position.value_or(Vec3::Zero()), station.distance, station.height);
-  if (station.position) X_WS.translation() = doc.q_IS * *station.position;
-  if (station.look_at) {
-    const Vec3 target = doc.q_IS * *station.look_at;
-    if ((target - X_WS.translation()).norm() < 1e-9)
-      throw std::invalid_argument("coincides with the sensor position");
-    X_WS = lookAtPose(X_WS.translation(), target);
+namespace {
+
+// The bounding box of the movable objects, if there are any.
+std::optional<Aabb> pileBox(const Scene& scene) {
+  std::optional<Aabb> box;
+  for (const SceneObject& o : scene.objects)
+    if (!o.is_static) {
+      const Aabb b = o.aabb();
+      if (box) box->extend(b);
+      else box = b;
+    }
+  return box;
+}
+
+}  // namespace
+
+Isometry3 stationPose(const SceneDocument& doc, const ScanStation& station, const SensorModel& sensor) {
+  const std::optional<Aabb> pile = pileBox(doc.scene);
+  const Vec3 door = doc.container_position.value_or(Vec3::Zero());
+  const bool door_station = doc.container_position || station.distance || station.height || !pile;
+  const double far = ScanStation::kRangeUse * sensor.max_range;
+  Vec3 position;
+  if (station.position) {
+    position = doc.q_IS * *station.position;
+  } else if (door_station) {
+    position = doorSensorPose(door, station.distance.value_or(ScanStation::kDoorDistance),
+                              station.height.value_or(Iso20::kHeight / 2.0))
+                   .translation();
+    if (pile && !station.distance && !station.height) position.x() = std::max(position.x(), pile->max.x() - far);
+  } else {
+    const Vec3 centre = 0.5 * (pile->min + pile->max);
+    const double r = 0.5 * (pile->max - pile->min).norm();
+    const double half_fov = 0.5 * std::min(sensor.fov_h_deg, sensor.fov_v_deg) * std::numbers::pi / 180.0;
+    const double d = std::max(std::min(r / std::sin(half_fov), far - r), sensor.min_range + r);
+    position = centre + d * Vec3(-1.0, 0.0, 1.0).normalized();
   }
-  return X_WS;
+  Vec3 target = position + Vec3::UnitX();
+  if (station.look_at) target = doc.q_IS * *station.look_at;
+  else if (pile) target = 0.5 * (pile->min + pile->max);
+  if ((target - position).norm() < 1e-9) {
+    if (station.look_at) throw std::invalid_argument("coincides with the sensor position");
+    target = position + Vec3::UnitX();  // a --position at the pile's centre: look in along +x
+  }
+  return lookAtPose(position, target);
 }
 
 nlohmann::json sensorJson(const SensorModel& s, bool noise, bool dropout) {

@@ -4,6 +4,8 @@
 
 #include "cli_fixture.hpp"
 
+#include <nlohmann/json.hpp>
+
 #include <string>
 
 namespace {
@@ -11,6 +13,7 @@ namespace {
 using unpile::test::Cli;
 using unpile::test::quote;
 using unpile::test::Result;
+using nlohmann::json;
 
 std::string stack3() { return quote(std::string(UNPILE_TEST_DATA) + "/analysis/stack3.json"); }
 
@@ -27,6 +30,28 @@ TEST_F(Cli, ScanThatSeesNoObjectSaysSoOnStderr) {
   r = run("scan " + stack3() + options + " --position 2 0 1 --look-at 0 0 0.3");
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(r.err.find("saw no object"), std::string::npos) << r.err;
+}
+
+// The default station sees the pile with every built-in sensor on every built-in
+// container, also a pile at the back of an iso20 container beyond the Kinect's
+// 3.5 m from the door.
+TEST_F(Cli, DefaultStationSeesThePileOnEveryContainer) {
+  for (const char* container : {"floor", "pallet", "iso20"}) {
+    const std::string pile = std::string("pile_") + container + ".json";
+    ASSERT_EQ(run(std::string("generate --container ") + container + " --objects 8 --seed 1 --out " + pile).status, 0);
+    for (const char* sensor : {"ideal", "kinect", "sr4000", "fotonic-b70", "lms200-tilt"}) {
+      SCOPED_TRACE(std::string(container) + " " + sensor);
+      const Result r = run("scan " + pile + " --sensor " + sensor + " --resolution-scale 0.25 --no-visibility");
+      ASSERT_EQ(r.status, 0) << r.err;
+      EXPECT_EQ(r.err.find("saw no object"), std::string::npos) << r.err;
+      const json report = json::parse(r.out);
+      int on_objects = 0;
+      for (const json& o : report["objects"])
+        if (!o["static"].get<bool>()) on_objects += o["points"].get<int>();
+      EXPECT_GT(on_objects, 20);
+      EXPECT_GE(report["seen"].size(), 5u);
+    }
+  }
 }
 
 }  // namespace

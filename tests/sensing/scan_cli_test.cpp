@@ -96,7 +96,10 @@ TEST_F(ScanCli, ReportsWhatItSees) {
   const json r = json::parse(slurp(dir_ / "out.json"));
   EXPECT_EQ(r["sensor"]["name"], "kinect");
   EXPECT_EQ(r["sensor"]["resolution"], json({160, 120}));
-  EXPECT_EQ(r["pose"]["position"], json({-0.5, 0.0, 2.393 / 2}));
+  // The door station moved in until the pile's far end (x = 2.8) is within 0.9 of the Kinect's 3.5 m.
+  EXPECT_NEAR(r["pose"]["position"][0].get<double>(), 2.8 - 0.9 * 3.5, 1e-12);
+  EXPECT_EQ(r["pose"]["position"][1], 0.0);
+  EXPECT_EQ(r["pose"]["position"][2], 2.393 / 2);
   EXPECT_EQ(r["seen"], json({"B0", "B2"}));  // B1 is black: seen by geometry, lost to dropout
   EXPECT_EQ(r["visible_layer"], json({"B0", "B1", "B2"}));
   int points = 0;
