@@ -54,12 +54,8 @@ double binaryValue(const char* p, const Field& f, bool s) {
 }
 
 double textValue(std::string_view token, const Field& f) {
-  std::string_view t = token;
+  std::string_view t = token;  // from_chars takes nan and inf (any case), not a leading +
   if (!t.empty() && t.front() == '+') t.remove_prefix(1);
-  const bool minus = !t.empty() && t.front() == '-';
-  const std::string_view digits = minus ? t.substr(1) : t;
-  if (digits == "nan" || digits == "NaN" || digits == "NAN" || digits == "-nan")
-    return std::numeric_limits<double>::quiet_NaN();
   double v = 0;
   std::from_chars_result r{};
   if (f.type == 'F' && f.size == 4) {

@@ -1,5 +1,6 @@
 #include "lzf.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace unpile {
@@ -12,7 +13,7 @@ std::string lzfDecompress(const char* in, std::size_t in_size, std::size_t out_s
     return std::runtime_error(std::string("corrupt LZF data: ") + what);
   };
   std::string out;
-  out.reserve(out_size);
+  out.reserve(std::min(out_size, in_size * 128));  // LZF expands at most ~100 times: no huge block for a bad header
   const auto* ip = reinterpret_cast<const unsigned char*>(in);
   const auto* const end = ip + in_size;
   while (ip < end) {

@@ -4,6 +4,7 @@
 #include "cloud_fields.hpp"
 #include "lzf.hpp"
 
+#include <algorithm>
 #include <cstdint>
 #include <cstring>
 #include <sstream>
@@ -57,7 +58,7 @@ std::vector<LabelledPoint> binaryRows(const char* data, const std::vector<Field>
 std::vector<LabelledPoint> asciiRows(const std::string& text, const std::vector<Field>& fields, const Columns& columns,
                                      std::size_t n) {
   std::vector<LabelledPoint> points;
-  points.reserve(n);
+  points.reserve(std::min(n, text.size() / 2));  // at least two characters a point: POINTS cannot make it huge
   std::vector<double> values(fields.size());
   std::istringstream in(text);
   std::string token;

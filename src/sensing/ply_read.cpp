@@ -132,6 +132,7 @@ Cloud decodePly(const std::string& bytes) {
   std::array<double, kCamera.size()> camera{};
   bool has_camera = false;
   for (const Element& e : elements) {
+    if (e.properties.empty() && e.name != "vertex") continue;  // nothing to read, whatever its count says
     std::vector<Field> fields;
     for (const Property& p : e.properties) fields.push_back(p.field);
     Columns columns;

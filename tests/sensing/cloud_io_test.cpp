@@ -151,6 +151,12 @@ TEST(CloudIo, BadPcdHeadersAreNamed) {
   EXPECT_NE(errorOf(fields + "POINTS 1\nDATA ascii\n1 2 x\n", CloudFormat::pcd).find("bad number 'x'"),
             std::string::npos);
   EXPECT_NE(errorOf(fields + "POINTS 1\nDATA lzma\n", CloudFormat::pcd).find("DATA lzma"), std::string::npos);
+  // Counts far beyond the data are errors, not huge allocations.
+  EXPECT_NE(errorOf(fields + "POINTS 1000000000000000\nDATA ascii\n1 2 3\n", CloudFormat::pcd)
+                .find("ascii data ends at point 1 of 1000000000000000"),
+            std::string::npos);
+  EXPECT_NE(errorOf(fields + "POINTS 1000000000000000\nDATA binary\n", CloudFormat::pcd).find("fewer than POINTS"),
+            std::string::npos);
   std::string lzf = fields + "POINTS 1\nDATA binary_compressed\n";
   put<std::uint32_t>(lzf, 3);
   put<std::uint32_t>(lzf, 12);
@@ -243,6 +249,16 @@ TEST(CloudIo, BadPlyHeadersAreNamed) {
                 .find("vertex property 'x' is a list"),
             std::string::npos);
   EXPECT_NE(errorOf("ply\nformat binary_middle_endian 1.0\nend_header\n", CloudFormat::ply).find("binary_middle_endian"),
+            std::string::npos);
+  EXPECT_NE(errorOf(start + "element vertex 3\nend_header\n", CloudFormat::ply).find("no x y z"), std::string::npos);
+  // An element without properties holds nothing, whatever its count; one with a huge count runs out of data.
+  const std::string xyz = "property float x\nproperty float y\nproperty float z\n";
+  EXPECT_EQ(decodeCloud(start + "element empty 1000000000000000000\nelement vertex 1\n" + xyz + "end_header\n1 2 3\n",
+                        CloudFormat::ply)
+                .points.size(),
+            1u);
+  EXPECT_NE(errorOf(start + "element vertex 1000000000000000000\n" + xyz + "end_header\n1 2 3\n", CloudFormat::ply)
+                .find("exceeds the file size"),
             std::string::npos);
   EXPECT_NE(errorOf(start + "element vertex 2\nproperty float x\nproperty float y\nproperty float z\nend_header\n"
                     "1 2 3\n", CloudFormat::ply)

@@ -127,9 +127,13 @@ TEST_F(ScanCli, OrganizedCloudsHaveOnePointPerRay) {
     EXPECT_EQ(grid.header.height, 120u);
     ASSERT_EQ(grid.points.size(), r["rays"].get<std::size_t>());
     std::vector<unpile::LabelledPoint> returned;
-    for (const auto& p : grid.points)
-      if (std::isnan(p.x)) EXPECT_EQ(p.label, 4294967295u);
-      else returned.push_back(p);
+    for (const auto& p : grid.points) {
+      if (std::isnan(p.x)) {
+        EXPECT_EQ(p.label, 4294967295u);
+      } else {
+        returned.push_back(p);
+      }
+    }
     ASSERT_EQ(returned.size(), plain.points.size());
     ASSERT_GT(returned.size(), 1000u);
     for (std::size_t k = 0; k < returned.size(); ++k) {
