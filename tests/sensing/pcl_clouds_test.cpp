@@ -1,7 +1,7 @@
-// Clouds written by PCL 1.13 itself (tests/data/clouds, made by
-// tools/pcl_clouds/make_pcl_clouds.cpp) read back to exactly the points PCL was
-// given: same float bits, NaN where the organized cloud has no return, PCL's
-// viewpoint, and the organized width x height.
+// Clouds written by PCL 1.13 and Open3D 0.16 themselves (tests/data/clouds, made
+// by tools/pcl_clouds/) read back to exactly the points they were given: same
+// float bits, NaN where the organized cloud has no return, PCL's viewpoint, and
+// the organized width x height.
 #include <unpile/sensing/cloud_io.hpp>
 
 #include <gtest/gtest.h>
@@ -73,6 +73,31 @@ TEST(PclClouds, ColourAndNormalFieldsAroundXyzAreSkipped) {
       EXPECT_EQ(cloud.points[i].label, 0u);
     }
     expectPclViewpoint(cloud.header);
+  }
+}
+
+// Open3D writes x y z normals rgb (PCD, float32) or x y z as double with nx ny nz
+// and uchar colours (PLY): the float points it was given come back, bit for bit
+// except from its ASCII PLY, whose numbers have 6 significant digits (1.9 for
+// the float 1.90000009537).
+TEST(PclClouds, Open3dCloudsReadBackThePointsItWrote) {
+  for (const char* file : {"open3d_ascii.pcd", "open3d_binary.pcd", "open3d_binary_compressed.pcd", "open3d_binary.ply",
+                           "open3d_ascii.ply"}) {
+    SCOPED_TRACE(file);
+    const bool six_digits = std::string(file) == "open3d_ascii.ply";
+    const Cloud cloud = readCloud(data(file));
+    ASSERT_EQ(cloud.points.size(), std::size_t{kCols * kRows});
+    for (int i = 0; i < kCols * kRows; ++i) {
+      const LabelledPoint want = knownPoint(i, false);
+      const float got[3] = {cloud.points[i].x, cloud.points[i].y, cloud.points[i].z}, wanted[3] = {want.x, want.y, want.z};
+      for (int k = 0; k < 3; ++k) {
+        if (six_digits) {
+          EXPECT_NEAR(got[k], wanted[k], 5e-6 * std::abs(wanted[k]));
+        } else {
+          expectSameFloat(got[k], wanted[k]);
+        }
+      }
+    }
   }
 }
 
