@@ -3,6 +3,7 @@
 // camera element (view_p*, *_axis*, viewport*) taken as the viewpoint.
 #include "cloud_fields.hpp"
 
+#include <algorithm>
 #include <array>
 #include <sstream>
 
@@ -130,7 +131,7 @@ Cloud decodePly(const std::string& bytes) {
 
   Values values(bytes, pos, format);
   std::array<double, kCamera.size()> camera{};
-  bool has_camera = false;
+  std::array<bool, kCamera.size()> has{};
   for (const Element& e : elements) {
     if (e.properties.empty() && e.name != "vertex") continue;  // nothing to read, whatever its count says
     std::vector<Field> fields;
@@ -161,16 +162,20 @@ Cloud decodePly(const std::string& bytes) {
       if (e.name == "camera" && i == 0)
         for (std::size_t k = 0; k < fields.size(); ++k)
           for (std::size_t c = 0; c < kCamera.size(); ++c)
-            if (fields[k].name == kCamera[c]) camera[c] = first[k], has_camera = true;
+            if (fields[k].name == kCamera[c]) camera[c] = first[k], has[c] = true;
     }
   }
-  if (has_camera) {
-    cloud.header.viewpoint_position = Vec3(camera[0], camera[1], camera[2]);
+  auto all = [&](std::size_t from, std::size_t to) { return std::all_of(&has[from], &has[to], [](bool b) { return b; }); };
+  if (all(0, 3)) cloud.header.viewpoint_position = Vec3(camera[0], camera[1], camera[2]);
+  if (all(3, 12)) {
     Mat3 rows_of_r;
     rows_of_r << camera[3], camera[4], camera[5], camera[6], camera[7], camera[8], camera[9], camera[10], camera[11];
+    if (!((rows_of_r * rows_of_r.transpose() - Mat3::Identity()).norm() < 1e-3 && rows_of_r.determinant() > 0))
+      bad("PLY camera axes are not a rotation");
     cloud.header.viewpoint_orientation = Quat(rows_of_r).normalized();
-    if (camera[13] > 1) cols = static_cast<std::size_t>(camera[12]), rows = static_cast<std::size_t>(camera[13]);
   }
+  if (all(12, 14) && camera[12] >= 1 && camera[13] > 1 && camera[12] * camera[13] <= 1e18)
+    cols = static_cast<std::size_t>(camera[12]), rows = static_cast<std::size_t>(camera[13]);
   if (rows > 1) {
     if (cols * rows != cloud.points.size())
       bad("PLY organized size " + std::to_string(cols) + " x " + std::to_string(rows) + " is not its " +

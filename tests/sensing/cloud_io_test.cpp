@@ -251,6 +251,12 @@ TEST(CloudIo, BadPlyHeadersAreNamed) {
   EXPECT_NE(errorOf("ply\nformat binary_middle_endian 1.0\nend_header\n", CloudFormat::ply).find("binary_middle_endian"),
             std::string::npos);
   EXPECT_NE(errorOf(start + "element vertex 3\nend_header\n", CloudFormat::ply).find("no x y z"), std::string::npos);
+  std::string camera = "element vertex 0\nproperty float x\nproperty float y\nproperty float z\nelement camera 1\n";
+  for (const char* axis : {"x_axisx", "x_axisy", "x_axisz", "y_axisx", "y_axisy", "y_axisz", "z_axisx", "z_axisy", "z_axisz"})
+    camera += std::string("property float ") + axis + "\n";
+  EXPECT_NE(errorOf(start + camera + "end_header\n1 0 0 0 1 0 0 0 2\n", CloudFormat::ply).find("not a rotation"),
+            std::string::npos);
+  EXPECT_EQ(errorOf(start + camera + "end_header\n0 1 0 -1 0 0 0 0 1\n", CloudFormat::ply), "");
   // An element without properties holds nothing, whatever its count; one with a huge count runs out of data.
   const std::string xyz = "property float x\nproperty float y\nproperty float z\n";
   EXPECT_EQ(decodeCloud(start + "element empty 1000000000000000000\nelement vertex 1\n" + xyz + "end_header\n1 2 3\n",
