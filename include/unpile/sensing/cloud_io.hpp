@@ -25,8 +25,9 @@ struct LabelledPoint {
 enum class CloudFormat { pcd, ply };
 
 struct CloudHeader {
-  // The sensor pose the points were taken from: PCD VIEWPOINT; in PLY the
-  // camera element PCL reads (view_p*, *_axis*) and a comment.
+  // The sensor pose the points were taken from: PCD VIEWPOINT; in PLY PCL's
+  // camera element (view_p*, *_axis*; read also from unpile's older
+  // "comment viewpoint tx ty tz qw qx qy qz").
   Vec3 viewpoint_position = Vec3::Zero();
   Quat viewpoint_orientation = Quat::Identity();
   // Organized cloud: `width` columns by `height` rows, points row by row, NaN
