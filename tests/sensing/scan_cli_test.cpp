@@ -14,6 +14,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -80,8 +81,8 @@ TEST_F(ScanCli, SameSeedSameBytes) {
     EXPECT_NE(slurp(a), slurp(c));
   }
   ASSERT_EQ(run(scene.string() + " --sensor sr4000 --seed 5 --ascii --out " + dir("t.pcd")), 0);
-  const auto ascii = unpile::readCloud(dir("t.pcd"));
-  const auto binary = unpile::readCloud(dir("a.pcd"));
+  const auto ascii = unpile::readCloud(dir("t.pcd")).points;
+  const auto binary = unpile::readCloud(dir("a.pcd")).points;
   ASSERT_EQ(ascii.size(), binary.size());
   for (std::size_t k = 0; k < ascii.size(); ++k) ASSERT_EQ(ascii[k].x, binary[k].x);
 }
@@ -95,18 +96,58 @@ TEST_F(ScanCli, ReportsWhatItSees) {
   const json r = json::parse(slurp(dir_ / "out.json"));
   EXPECT_EQ(r["sensor"]["name"], "kinect");
   EXPECT_EQ(r["sensor"]["resolution"], json({160, 120}));
-  EXPECT_EQ(r["pose"]["position"], json({-0.5, 0.0, 2.393 / 2}));
+  // The door station moved in until the pile's far end (x = 2.8) is within 0.9 of the Kinect's 3.5 m.
+  EXPECT_NEAR(r["pose"]["position"][0].get<double>(), 2.8 - 0.9 * 3.5, 1e-12);
+  EXPECT_EQ(r["pose"]["position"][1], 0.0);
+  EXPECT_EQ(r["pose"]["position"][2], 2.393 / 2);
   EXPECT_EQ(r["seen"], json({"B0", "B2"}));  // B1 is black: seen by geometry, lost to dropout
   EXPECT_EQ(r["visible_layer"], json({"B0", "B1", "B2"}));
   int points = 0;
   for (const json& o : r["objects"]) points += o["points"].get<int>();
   EXPECT_EQ(points, r["points"].get<int>());
-  const auto cloud = unpile::readCloud(dir("k.pcd"));
+  const auto cloud = unpile::readCloud(dir("k.pcd")).points;
   EXPECT_EQ(static_cast<int>(cloud.size()), r["points"].get<int>());
   for (const auto& p : cloud) ASSERT_NE(r["objects"][p.label]["id"], "B1");
   const json with_cloud = json::parse(slurp(dir_ / "with_cloud.json"));
   EXPECT_EQ(with_cloud["cloud"], "k.pcd");
   EXPECT_EQ(with_cloud["objects"][1]["material"], "black");
+}
+
+// --organized: one point per ray in ray order, NaN and no label where nothing came
+// back; the same points as the plain cloud; the grid and the sensor pose read back.
+TEST_F(ScanCli, OrganizedCloudsHaveOnePointPerRay) {
+  const fs::path scene = write("pile.json", pile());
+  const std::string common = scene.string() + " --sensor kinect --resolution-scale 0.25 --no-visibility --out ";
+  ASSERT_EQ(run(common + dir("plain.ply")), 0) << slurp(dir_ / "err.txt");
+  for (const char* file : {"grid.pcd", "grid.ply"}) {
+    ASSERT_EQ(run(common + dir(file) + " --organized"), 0) << slurp(dir_ / "err.txt");
+    const json r = json::parse(slurp(dir_ / "out.json"));
+    const unpile::Cloud grid = unpile::readCloud(dir(file)), plain = unpile::readCloud(dir("plain.ply"));
+    EXPECT_EQ(grid.header.width, 160u);
+    EXPECT_EQ(grid.header.height, 120u);
+    ASSERT_EQ(grid.points.size(), r["rays"].get<std::size_t>());
+    std::vector<unpile::LabelledPoint> returned;
+    for (const auto& p : grid.points) {
+      if (std::isnan(p.x)) {
+        EXPECT_EQ(p.label, 4294967295u);
+      } else {
+        returned.push_back(p);
+      }
+    }
+    ASSERT_EQ(returned.size(), plain.points.size());
+    ASSERT_GT(returned.size(), 1000u);
+    for (std::size_t k = 0; k < returned.size(); ++k) {
+      ASSERT_EQ(returned[k].x, plain.points[k].x);
+      ASSERT_EQ(returned[k].label, plain.points[k].label);
+    }
+    const json& position = r["pose"]["position"];
+    EXPECT_NEAR(grid.header.viewpoint_position.x(), position[0].get<double>(), 1e-6);
+    EXPECT_NEAR(grid.header.viewpoint_position.z(), position[2].get<double>(), 1e-6);
+  }
+  EXPECT_EQ(run(scene.string() + " --sensor lms200-tilt --organized --out " + dir("never.pcd")), 2);
+  EXPECT_NE(slurp(dir_ / "err.txt").find("--organized"), std::string::npos);
+  EXPECT_EQ(run(scene.string() + " --organized"), 2);
+  EXPECT_FALSE(fs::exists(dir("never.pcd")));
 }
 
 TEST_F(ScanCli, BadInputExitsTwoAndWritesNothing) {
@@ -144,7 +185,7 @@ TEST_F(ScanCli, YUpSceneGivesTheSameCloudRotated) {
   const fs::path z = write("z.json", pile(false)), y = write("y.json", pile(true));
   ASSERT_EQ(run(z.string() + " --sensor fotonic-b70 --out " + dir("z.pcd")), 0) << slurp(dir_ / "err.txt");
   ASSERT_EQ(run(y.string() + " --sensor fotonic-b70 --out " + dir("y.pcd")), 0) << slurp(dir_ / "err.txt");
-  const auto a = unpile::readCloud(dir("z.pcd")), b = unpile::readCloud(dir("y.pcd"));
+  const auto a = unpile::readCloud(dir("z.pcd")).points, b = unpile::readCloud(dir("y.pcd")).points;
   ASSERT_EQ(a.size(), b.size());
   ASSERT_GT(a.size(), 1000u);
   for (std::size_t k = 0; k < a.size(); ++k) {  // (x, y, z) z-up is (x, z, -y) in the y-up file
