@@ -59,7 +59,8 @@ Action addRefine(CLI::App& app) {
   app.add_option("--max-iterations", options->max_iterations, "LP budget of slp")->check(positive());
   options->settle = true;  // a detected pile is analysed as `run` does: floating objects lowered
   app.add_flag("--settle,!--no-settle", options->settle,
-               "afterwards lower every movable object straight down until it rests on something (default; "
+               "afterwards lower every movable object straight down until it rests on something within 0.5 m "
+               "below, directly or on objects that do; others stay and are named in \"unsupported\" (default; "
                "--no-settle: only remove the overlaps)");
   app.add_flag("--summary", *summary,
                "print a short human-readable summary on stdout (the scene then goes only to --out)");
@@ -84,6 +85,12 @@ Action addRefine(CLI::App& app) {
                    "the scene is written with \"success\": false\n",
                    doc.name.c_str(), result.remaining_overlaps, result.initial_overlaps, result.remaining_depth,
                    result.nodes, result.method == RefineMethod::kSlp ? "LPs" : "nodes");
+    if (!result.unsupported_ids.empty())
+      std::fprintf(stderr, "unpile refine: %s: %zu objects left where they were, no static object within %g m below "
+                   "them (see \"unsupported\")\n", doc.name.c_str(), result.unsupported_ids.size(), kSettleReach);
+    if (result.settle_lps > 0 && !result.settle_complete)
+      std::fprintf(stderr, "unpile refine: %s: settling stopped at its limit of %d LPs with objects still moving\n",
+                   doc.name.c_str(), kSettleMaxLps);
     return 0;
   };
 }

@@ -7,6 +7,7 @@
 
 #include <unpile/core/error.hpp>
 #include <unpile/decision/decision.hpp>
+#include <unpile/io/limits.hpp>
 #include <unpile/io/scene_io.hpp>
 #include <unpile/simulation/agreement.hpp>
 #include <unpile/simulation/dataset.hpp>
@@ -16,7 +17,6 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <limits>
 #include <memory>
@@ -111,32 +111,30 @@ std::string generationKind(const SceneDocument& doc) {
 }
 
 // Scene files to run; a dataset index (a JSON object with "piles" and no
-// "objects") stands for the piles it lists.
+// "objects") stands for the piles it lists. A failed pile's entry has "file": null.
 std::vector<std::string> expandScenes(const std::vector<std::string>& inputs) {
   std::vector<std::string> scenes;
   for (const std::string& path : inputs) {
     if (path != "-" && std::filesystem::path(path).filename() == "index.json") {
-      std::ifstream in(path);
-      nlohmann::json index = nlohmann::json::parse(in, nullptr, false);
+      const nlohmann::json index = readJsonFile(path);
       if (index.is_object() && index.contains("piles") && !index.contains("objects")) {
-        for (const nlohmann::json& e : index["piles"])
-          if (e.contains("file") && e["file"].is_string())
-            scenes.push_back((std::filesystem::path(path).parent_path() / e["file"].get<std::string>()).string());
+        const nlohmann::json& piles = index["piles"];
+        if (!piles.is_array()) throw InputError(path, "", "piles", "must be an array of pile entries");
+        for (size_t k = 0; k < piles.size(); ++k) {
+          const nlohmann::json& e = piles[k];
+          const std::string field = "piles[" + std::to_string(k) + "].file";
+          if (!e.is_object() || !e.contains("file")) throw InputError(path, "", field, "missing");
+          if (e["file"].is_null()) continue;
+          if (!e["file"].is_string() || e["file"].get<std::string>().empty())
+            throw InputError(path, "", field, "must be a file name (or null for a failed pile)");
+          scenes.push_back((std::filesystem::path(path).parent_path() / e["file"].get<std::string>()).string());
+        }
         continue;
       }
     }
     scenes.push_back(path);
   }
   return scenes;
-}
-
-// A JSON file that is not a scene (an oracle or agree report); bad input exits 2.
-nlohmann::json readJsonReport(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path, "", "", "cannot open the file");
-  nlohmann::json report = nlohmann::json::parse(in, nullptr, false);
-  if (report.is_discarded()) throw InputError(path, "", "", "unreadable JSON");
-  return report;
 }
 
 // The oracle of a pile: read from `oracle_dir`/<pile>.oracle.json when it is
@@ -147,7 +145,7 @@ OracleResult oracleOf(const std::string& path, const SceneDocument& doc, const O
   const std::filesystem::path cached =
       std::filesystem::path(oracle_dir) / (std::filesystem::path(path).stem().string() + ".oracle.json");
   if (std::filesystem::exists(cached)) {
-    const nlohmann::json report = readJsonReport(cached.string());
+    const nlohmann::json report = readJsonFile(cached.string());
     try {
       return oracleFromJson(doc.scene, report, oracle);
     } catch (const std::invalid_argument& e) {
@@ -226,7 +224,7 @@ Action addGenerate(CLI::App& app) {
     app.add_option(f.name, f.text, std::string(interval_help[k]) + ", MIN:MAX or one value (default " +
                                        showInterval(*f.target) + ")");
   }
-  app.add_option("--segments", opts->segments, "polygon edges of cylinders and barrels")->check(between(3, 4096));
+  app.add_option("--segments", opts->segments, "polygon edges of cylinders and barrels")->check(between(3, kMaxSegments));
   app.add_option("--base-friction", opts->base_friction, "friction of floor, walls and pallet")->check(nonNegative());
   app.add_option("--time-step", opts->physics.time_step, "physics time step, s (default 1/240)")
       ->check(between(1e-5, 0.1));
@@ -421,7 +419,7 @@ Action addAgree(CLI::App& app) {
     std::vector<PileAgreement> piles;
     if (*merge) {
       for (const std::string& path : *inputs) {
-        const nlohmann::json report = readJsonReport(path);
+        const nlohmann::json report = readJsonFile(path);
         try {
           for (PileAgreement& p : agreementFromJson(report)) piles.push_back(std::move(p));
         } catch (const std::invalid_argument& e) {

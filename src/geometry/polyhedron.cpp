@@ -8,8 +8,11 @@ extern "C" {
 #include <cstdio>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
 #include <map>
+#include <unordered_map>
 #include <numbers>
 #include <limits>
 #include <stdexcept>
@@ -25,6 +28,50 @@ void addDistinctAxis(Vec3List& axes, const Vec3& axis) {
 }
 
 namespace {
+
+// addDistinctAxis in linear time, for hulls of many faces (a hull of 1e5 points
+// has 2e5 facets, and a scan per axis would take hours): the axes kept are
+// hashed on a grid of cells over the unit directions, and a new axis is
+// compared with those in the cells that its neighbourhood of radius
+// kParallelAxisSine meets, around it and around its opposite (usually one
+// cell each). The same axes in the same order as the scan.
+class DistinctAxes {
+ public:
+  explicit DistinctAxes(Vec3List& axes) : axes_(axes) {
+    for (int i = 0; i < static_cast<int>(axes_.size()); ++i) cells_[cell(axes_[i])].push_back(i);
+  }
+  void add(const Vec3& axis) {
+    constexpr double kReach = 1.01 * kParallelAxisSine;  // a unit axis within the sine lies within this distance
+    for (const Vec3& direction : {axis, Vec3(-axis)}) {
+      const Cell lo = cell(direction - Vec3::Constant(kReach)), hi = cell(direction + Vec3::Constant(kReach));
+      for (std::int64_t x = lo[0]; x <= hi[0]; ++x)
+        for (std::int64_t y = lo[1]; y <= hi[1]; ++y)
+          for (std::int64_t z = lo[2]; z <= hi[2]; ++z) {
+            const auto it = cells_.find({x, y, z});
+            if (it == cells_.end()) continue;
+            for (int i : it->second)
+              if (axes_[i].cross(axis).norm() < kParallelAxisSine) return;
+          }
+    }
+    cells_[cell(axis)].push_back(static_cast<int>(axes_.size()));
+    axes_.push_back(axis);
+  }
+
+ private:
+  using Cell = std::array<std::int64_t, 3>;
+  struct CellHash {
+    std::size_t operator()(const Cell& c) const {
+      return std::hash<std::int64_t>()(c[0] * 73856093 ^ c[1] * 19349663 ^ c[2] * 83492791);
+    }
+  };
+  static Cell cell(const Vec3& d) {
+    constexpr double kWidth = 4.0 * kParallelAxisSine;
+    return {static_cast<std::int64_t>(std::floor(d.x() / kWidth)), static_cast<std::int64_t>(std::floor(d.y() / kWidth)),
+            static_cast<std::int64_t>(std::floor(d.z() / kWidth))};
+  }
+  Vec3List& axes_;
+  std::unordered_map<Cell, std::vector<int>, CellHash> cells_;
+};
 
 // The facets of the convex hull as lists of input point indices (qhull's
 // reentrant C API; its default options merge coplanar facets, so a box comes
@@ -141,11 +188,12 @@ ConvexPolyhedron ConvexPolyhedron::barrel(double radius, double radius_mid, doub
 
 void ConvexPolyhedron::finish() {
   std::map<std::pair<int, int>, int> edge_index;  // (a < b) -> index into edges_
+  DistinctAxes face_axes(face_axes_), edge_directions(edge_directions_);
   vertex_edges_.assign(vertices_.size(), {});
   face_edges_.assign(faces_.size(), {});
   for (int face = 0; face < static_cast<int>(faces_.size()); ++face) {
     const Face& f = faces_[face];
-    addDistinctAxis(face_axes_, f.normal);
+    face_axes.add(f.normal);
     for (size_t i = 0; i < f.vertices.size(); ++i) {
       int a = f.vertices[i], b = f.vertices[(i + 1) % f.vertices.size()];
       if (a > b) std::swap(a, b);
@@ -163,7 +211,7 @@ void ConvexPolyhedron::finish() {
       vertex_edges_[b].push_back(it->second);
       edges_.emplace_back(a, b);
       edge_arcs_.push_back({face, -1, Vec3::Zero(), 1.0});
-      addDistinctAxis(edge_directions_, (vertices_[b] - vertices_[a]).normalized());
+      edge_directions.add((vertices_[b] - vertices_[a]).normalized());
     }
   }
   neighbour_start_.assign(1, 0);

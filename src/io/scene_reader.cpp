@@ -51,7 +51,8 @@ int readSegments(const FieldContext& ctx, const json& shape) {
   const json* s = ctx.optional(shape, "segments");
   if (!s) return kDefaultSegments;
   const int segments = ctx.integer(*s, "segments");
-  if (segments < 3 || segments > 4096) ctx.fail("segments", "must be between 3 and 4096");
+  if (segments < 3 || segments > kMaxSegments)
+    ctx.fail("segments", "must be between 3 and " + std::to_string(kMaxSegments));
   return segments;
 }
 
@@ -98,6 +99,9 @@ ConvexPolyhedron readConvexPart(const FieldContext& ctx, const json& shape, cons
     }
     if (type == "convex") {
       const json& list = ctx.array(ctx.required(shape, "vertices"), "vertices");
+      if (list.size() > static_cast<size_t>(kMaxConvexVertices))
+        ctx.fail("vertices", "at most " + std::to_string(kMaxConvexVertices) + " vertices, got " +
+                                 std::to_string(list.size()));
       Vec3List points;
       for (size_t i = 0; i < list.size(); ++i) {
         const std::string field = "vertices[" + std::to_string(i) + "]";
@@ -352,6 +356,8 @@ SceneDocument parseScene(const json& input, const std::string& name) {
   }
 
   const json& objects = ctx.array(ctx.required(input, "objects"), "objects");
+  if (objects.size() > static_cast<size_t>(kMaxObjects))
+    ctx.fail("objects", "at most " + std::to_string(kMaxObjects) + " objects, got " + std::to_string(objects.size()));
   std::set<std::string> ids;
   for (size_t k = 0; k < objects.size(); ++k) {
     SceneObject o = readObject(name, objects[k], k, defaults, X_IS);
@@ -377,7 +383,9 @@ SceneDocument parseScene(const json& input, const std::string& name) {
   return doc;
 }
 
-SceneDocument readScene(const std::string& path) {
+namespace {
+
+json readJsonText(const std::string& path) {
   std::string text;
   if (path == "-") {
     text.assign(std::istreambuf_iterator<char>(std::cin), {});
@@ -388,7 +396,17 @@ SceneDocument readScene(const std::string& path) {
     buffer << in.rdbuf();
     text = buffer.str();
   }
-  return parseScene(parseText(text, path), path);
+  return parseText(text, path);
 }
+
+}  // namespace
+
+SceneDocument readScene(const std::string& path) { return parseScene(readJsonText(path), path); }
+
+SceneDocument parseSceneText(const std::string& text, const std::string& name) {
+  return parseScene(parseText(text, name), name);
+}
+
+nlohmann::json readJsonFile(const std::string& path) { return readJsonText(path); }
 
 }  // namespace unpile

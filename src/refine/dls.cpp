@@ -39,7 +39,7 @@ SearchOutcome depthLimitedSearch(const Scene& scene, const RefineOptions& option
   const std::uint64_t initial_key = model.key(initial.translations, options.position_quantum);
   path.push_back({initial, initial_key, expand(initial), 0});
   on_path.insert(initial_key);
-  if (initial.overlaps.empty()) return {initial.translations, visited};
+  if (initial.overlaps.empty()) return {initial.translations, visited, 0};
 
   while (!path.empty() && visited < options.max_nodes) {
     Frame& top = path.back();
@@ -54,12 +54,12 @@ SearchOutcome depthLimitedSearch(const Scene& scene, const RefineOptions& option
     if (on_path.count(key)) continue;
     ++visited;
     if (child.total_depth < best.total_depth) best = child;
-    if (child.overlaps.empty()) return {child.translations, visited};
+    if (child.overlaps.empty()) return {child.translations, visited, 0};
     std::vector<SearchState> grandchildren = expand(child);
     on_path.insert(key);
     path.push_back({std::move(child), key, std::move(grandchildren), 0});
   }
-  return {best.translations, visited};
+  return {best.translations, visited, 0};
 }
 
 }  // namespace unpile::refine_detail

@@ -67,10 +67,18 @@ RefineResult refine(const Scene& scene, const RefineOptions& options) {
     }
   }
   RefineResult result;
-  if (options.settle) result.settle_lps = refine_detail::settleDown(scene, outcome.translations);
+  if (options.settle) {
+    const refine_detail::SettleOutcome settled = refine_detail::settleDown(scene, outcome.translations);
+    result.settle_lps = settled.lps;
+    result.settle_complete = settled.complete;
+    result.lp_failures += settled.lp_failures;
+    result.unsupported = settled.unsupported;
+    for (int i : settled.unsupported) result.unsupported_ids.push_back(scene.objects[i].id);
+  }
   result.seconds = std::chrono::duration<double>(Clock::now() - start).count();
   result.method = method;
   result.nodes = outcome.nodes;
+  result.lp_failures += outcome.lp_failures;
   result.translations = std::move(outcome.translations);
   for (size_t i = 0; i < result.translations.size(); ++i) {
     if (scene.objects[i].is_static && !result.translations[i].isZero())

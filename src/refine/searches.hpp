@@ -8,14 +8,22 @@ namespace unpile::refine_detail {
 struct SearchOutcome {
   std::vector<Vec3> translations;
   int nodes = 0;
+  int lp_failures = 0;  // LPs CLP could not solve (slp); each kept the point it started from
 };
 
 SearchOutcome aStarSearch(const Scene& scene, const RefineOptions& options);
 SearchOutcome depthLimitedSearch(const Scene& scene, const RefineOptions& options);
 SearchOutcome sequentialLinearProgramming(const Scene& scene, const RefineOptions& options);
 
-// Lowers every movable object straight down until it rests on something, without
-// creating overlaps; returns the LPs solved.
-int settleDown(const Scene& scene, std::vector<Vec3>& translations);
+struct SettleOutcome {
+  int lps = 0;
+  bool complete = false;         // nothing moved in the last LP (else the round limit stopped it)
+  int lp_failures = 0;           // LPs CLP could not solve; each moved nothing
+  std::vector<int> unsupported;  // movable objects with no static object below within kSettleReach
+};
+
+// Lowers every grounded movable object straight down until it rests on
+// something, without creating overlaps.
+SettleOutcome settleDown(const Scene& scene, std::vector<Vec3>& translations);
 
 }  // namespace unpile::refine_detail

@@ -15,6 +15,7 @@
 // LP feasible when the axes are poor or the pile is wedged, and the trust region
 // grows until they vanish.
 #include "searches.hpp"
+#include "core/lp_input.hpp"
 
 #include <unpile/geometry/broadphase.hpp>
 #include <unpile/scene/overlaps.hpp>
@@ -94,6 +95,7 @@ struct LpSolution {
   std::vector<Vec3> translations;
   double displacement = 0.0;  // the polyhedral norm sum
   double slack = 0.0;
+  bool failed = false;  // CLP did not solve it (cannot happen with slacks, but counted if it does)
 };
 
 LpSolution solveLp(const Scene& scene, const std::vector<Vec3>& current, const std::vector<Separation>& pairs,
@@ -175,6 +177,14 @@ LpSolution solveLp(const Scene& scene, const std::vector<Vec3>& current, const s
     row_hi.push_back(COIN_DBL_MAX);
   }
 
+  LpSolution solution;
+  solution.translations.assign(n, Vec3::Zero());
+  if (!lpNumbersUsable({&values, &row_lo, &row_hi, &col_lo, &col_hi, &objective})) {
+    solution.translations = current;
+    solution.slack = std::numeric_limits<double>::infinity();
+    solution.failed = true;
+    return solution;
+  }
   const CoinPackedMatrix matrix(true, rows.data(), cols.data(), values.data(), static_cast<CoinBigIndex>(values.size()));
   ClpSimplex lp;
   lp.setLogLevel(0);
@@ -184,11 +194,10 @@ LpSolution solveLp(const Scene& scene, const std::vector<Vec3>& current, const s
   lp.scaling(0);  // the rows are unit normals and norm directions, the bounds metres: well scaled already
   lp.dual();
 
-  LpSolution solution;
-  solution.translations.assign(n, Vec3::Zero());
   if (lp.status() != 0) {  // cannot happen with slacks; keep the current point if it does
     solution.translations = current;
     solution.slack = std::numeric_limits<double>::infinity();
+    solution.failed = true;
     return solution;
   }
   const double* x = lp.primalColumnSolution();
@@ -206,17 +215,18 @@ LpSolution solveLp(const Scene& scene, const std::vector<Vec3>& current, const s
 
 SearchOutcome sequentialLinearProgramming(const Scene& scene, const RefineOptions& options) {
   std::vector<Vec3> t(scene.objects.size(), Vec3::Zero());
-  if (findOverlaps(scene).empty()) return {t, 0};
+  if (findOverlaps(scene).empty()) return {t, 0, 0};
 
   double reach = kInitialTrustRegion;
   for (const PairOverlap& o : findOverlaps(scene)) reach = std::max(reach, 2.0 * o.penetration.depth);
   // The best point so far: least depth left, then least displacement.
   std::vector<Vec3> best = t;
   double best_depth = std::numeric_limits<double>::infinity(), best_displacement = best_depth;
-  int solved = 0;
+  int solved = 0, failed = 0;
   while (solved < options.max_iterations) {
     const LpSolution lp = solveLp(scene, t, separations(scene, t, reach), reach);
     ++solved;
+    failed += lp.failed;
     t = lp.translations;
     double depth = 0.0;
     for (const PairOverlap& o : findOverlaps(scene, t)) depth += o.penetration.depth;
@@ -226,7 +236,7 @@ SearchOutcome sequentialLinearProgramming(const Scene& scene, const RefineOption
     if (depth > 0.0) reach = std::min(2.0 * reach, kMaxTrustRegion);  // wedged or poor axes: travel further
     else if (converged) break;
   }
-  return {best, solved};
+  return {best, solved, failed};
 }
 
 }  // namespace unpile::refine_detail

@@ -62,8 +62,14 @@ nlohmann::json refinementJson(const RefineResult& r) {
           {"total_translation", r.total_translation},
           {"initial_overlaps", r.initial_overlaps},
           {"remaining_overlaps", r.remaining_overlaps},
-          {"remaining_depth", r.remaining_depth}};
-  if (r.settle_lps > 0) out["settle_lps"] = r.settle_lps;
+          {"remaining_depth", r.remaining_depth},
+          {"lp_failures", r.lp_failures}};
+  if (r.settle_lps > 0) {
+    out["settle_lps"] = r.settle_lps;
+    out["settle_complete"] = r.settle_complete;
+    out["settle_reach"] = kSettleReach;
+    out["unsupported"] = r.unsupported_ids;
+  }
   return out;
 }
 
@@ -105,7 +111,8 @@ nlohmann::json analysisJson(const SceneDocument& doc, const SceneAnalysis& a) {
           {"act", act},
           {"support", support},
           {"objects", objects},
-          {"safest", a.decision.safest_ids}};
+          {"safest", a.decision.safest_ids},
+          {"lp_failures", a.support.lps.failed}};
 }
 
 nlohmann::json planJson(const Plan& plan) {
@@ -162,6 +169,11 @@ std::string refineSummary(const SceneDocument& doc, const RefineResult& r) {
               r.success ? "inter-penetration free" : "NOT resolved", r.seconds * 1e3, r.nodes,
               r.method == RefineMethod::kSlp ? "LPs" : "nodes", r.total_translation);
   if (!r.success) s += format("  %d pairs still overlap, total depth %.4f m\n", r.remaining_overlaps, r.remaining_depth);
+  if (!r.unsupported_ids.empty())
+    s += format("  not settled, no static object within %.2f m below: %s\n", kSettleReach,
+                idList(r.unsupported_ids).c_str());
+  if (r.settle_lps > 0 && !r.settle_complete)
+    s += format("  settling stopped at its limit of %d LPs with objects still moving\n", kSettleMaxLps);
   return s;
 }
 

@@ -8,7 +8,6 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <mutex>
 #include <optional>
@@ -94,13 +93,8 @@ nlohmann::json writeDataset(const DatasetOptions& o) {
 
   std::map<std::pair<std::string, std::uint64_t>, nlohmann::json> entries;
   if (fs::exists(index_path)) {
-    std::ifstream in(index_path);
-    nlohmann::json old;
-    try {
-      old = nlohmann::json::parse(in);
-    } catch (const nlohmann::json::exception& e) {
-      throw std::runtime_error(index_path.string() + ": unreadable index: " + e.what());
-    }
+    const nlohmann::json old = readJsonFile(index_path.string());
+    if (!old.is_object()) throw std::runtime_error(index_path.string() + ": unreadable index: not a JSON object");
     nlohmann::json old_parameters = old.value("parameters", nlohmann::json::object());
     nlohmann::json ours = parameters;
     old_parameters.erase("objects");  // sizes may differ between parts; each entry states its own

@@ -1,6 +1,7 @@
 #include <unpile/simulation/generate.hpp>
 
 #include <unpile/core/random.hpp>
+#include <unpile/io/limits.hpp>
 #include <unpile/io/scene_io.hpp>
 #include <unpile/scene/container.hpp>
 #include <unpile/scene/overlaps.hpp>
@@ -465,7 +466,8 @@ void validate(const GenerateOptions& o) {
   checkInterval(o.barrel_bulge, "--barrel-bulge", true);
   check(o.barrel_bulge.min >= 1.0, "--barrel-bulge", "must be at least 1 (widest at mid height)");
   checkInterval(o.barrel_height, "--barrel-height", true);
-  check(o.segments >= 3 && o.segments <= 4096, "--segments", "must be between 3 and 4096");
+  check(o.segments >= 3 && o.segments <= kMaxSegments, "--segments",
+        "must be between 3 and " + std::to_string(kMaxSegments));
   checkInterval(o.mass, "--mass", true);
   checkInterval(o.friction, "--friction", false);
   check(std::isfinite(o.base_friction) && o.base_friction >= 0.0, "--base-friction", "must not be negative");

@@ -1,5 +1,7 @@
 #include <unpile/statics/equilibrium.hpp>
 
+#include "core/lp_input.hpp"
+
 #include <ClpSimplex.hpp>
 #include <CoinPackedMatrix.hpp>
 #if defined(__GLIBC__)
@@ -18,6 +20,7 @@ namespace unpile {
 namespace {
 
 constexpr double kResidualThreshold = 1e-6;  // N or N m: larger residuals mean the body cannot stand
+constexpr int kUnusableInput = 4;              // CLP's "stopped on errors": the LP was not given to it
 
 // A fresh, silent CLP model. Building ClpSimplex's message tables dominates the
 // cost of constructing one for a small LP; copying a prototype copies them as
@@ -104,6 +107,7 @@ struct EquilibriumSolver::Lp {
   }
   // Returns the CLP status (0 optimal, 1 infeasible) and fills `solution`.
   int solve(std::vector<double>* solution) const {
+    if (!lpNumbersUsable({&values, &col_lo, &col_hi, &objective, &rhs})) return kUnusableInput;
     ClpSimplex lp = freshModel();
     load(lp);
     lp.dual();
@@ -119,7 +123,7 @@ struct EquilibriumSolver::Memo {
   std::mutex mutex;
   std::unordered_map<std::vector<int>, bool, KeyHash> answers;                // componentCanStand
   std::unordered_map<std::vector<int>, std::vector<int>, KeyHash> failures;  // leastResidualFailures
-  std::atomic<long> plain{0}, regional{0}, residual{0}, columns{0};
+  std::atomic<long> plain{0}, regional{0}, residual{0}, columns{0}, failed{0};
 };
 
 // A solution of the LP of every free body (setReference): the wrench each contact
@@ -228,7 +232,9 @@ EquilibriumSolver::Lp EquilibriumSolver::build(const std::vector<int>& free, con
 int EquilibriumSolver::countedSolve(const Lp& lp, std::atomic<long>& counter, std::vector<double>* solution) const {
   ++counter;
   memo_->columns += static_cast<long>(lp.col_lo.size());
-  return lp.solve(solution);
+  const int status = lp.solve(solution);
+  if (status != 0 && status != 1) ++memo_->failed;  // neither optimal nor proven infeasible
+  return status;
 }
 
 bool EquilibriumSolver::setReference(const std::vector<int>& free, const std::vector<char>& removed) {
@@ -439,7 +445,8 @@ std::vector<int> EquilibriumSolver::solveLeastResidual(const std::vector<int>& f
 }
 
 LpCounts EquilibriumSolver::lpCounts() const {
-  return {memo_->plain.load(), memo_->regional.load(), memo_->residual.load(), memo_->columns.load()};
+  return {memo_->plain.load(), memo_->regional.load(), memo_->residual.load(), memo_->columns.load(),
+          memo_->failed.load()};
 }
 
 }  // namespace unpile

@@ -1,5 +1,5 @@
 // What the commands tell the user beside the contract's JSON: refine's
-// unresolved overlaps, plan's table, compare's units, undefined rates in agree
+// unresolved overlaps and unsupported objects, plan's table, compare's units, undefined rates in agree
 // reports, and progress lines that stay plain in a log file.
 #include <nlohmann/json.hpp>
 
@@ -8,6 +8,7 @@
 #include "cli_fixture.hpp"
 
 #include <chrono>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -15,6 +16,7 @@
 
 namespace {
 
+namespace fs = std::filesystem;
 using nlohmann::json;
 using unpile::test::Cli;
 using unpile::test::lines;
@@ -59,6 +61,23 @@ TEST_F(Cli, RefineThatLeavesOverlapsSaysSoAndExits0) {
   const Result ok = run("refine " + data("cli/overlap.json") + " --method astar --out ok.json");
   ASSERT_EQ(ok.status, 0) << ok.err;
   EXPECT_EQ(ok.err, "");
+}
+
+// Detections with no floor below them (y up, two side walls and a plate above):
+// settling leaves every box where it was and names them in "unsupported" and on stderr.
+TEST_F(Cli, RefineSettleWithoutAFloorLeavesTheBoxesAndNamesThem) {
+  const Result r = run("refine " + data("refine/floorless_yup.json") + " --out refined.json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  ASSERT_EQ(lines(r.err).size(), 1u) << r.err;
+  EXPECT_NE(r.err.find("7 objects left where they were"), std::string::npos) << r.err;
+  std::ifstream in(path("refined.json")), original(std::string(UNPILE_TEST_DATA) + "/refine/floorless_yup.json");
+  const json refined = json::parse(in), input = json::parse(original);
+  const json& info = refined["refinement"];
+  EXPECT_EQ(info["unsupported"], json({"box1", "box2", "box3", "box4", "box5", "box6", "box7"}));
+  EXPECT_EQ(info["settle_complete"], true);
+  EXPECT_EQ(info["settle_reach"], 0.5);
+  for (size_t i = 0; i < input["objects"].size(); ++i)
+    EXPECT_EQ(refined["objects"][i]["pose"]["position"], input["objects"][i]["pose"]["position"]) << i;
 }
 
 // ---------------------------------------------------------------- plan
@@ -153,6 +172,47 @@ void expectRates(const json& c) {
   expectRate("precision", tp, tp + fp);
   expectRate("recall", tp, tp + fn);
   expectRate("accuracy", tp + tn, tp + fp + fn + tn);
+}
+
+// A dataset index whose pile list is not one, or whose entries name no file, or
+// that nests without end, is bad input: exit 2, one line naming the file and
+// the field, no report (it used to judge no piles and report accuracy 1).
+TEST_F(Cli, AgreeRefusesAMalformedIndex) {
+  fs::create_directories(path("set"));
+  const std::string deep = std::string(100000, '[') + std::string(100000, ']');
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {R"({"piles": 5})", "field 'piles'"},
+      {R"({"piles": [5]})", "field 'piles[0].file'"},
+      {R"({"piles": [{"file": "a.json"}, {"file": 7}]})", "field 'piles[1].file'"},
+      {R"({"piles": [{"file": ""}]})", "field 'piles[0].file'"},
+      {R"({"piles": )" + deep + "}", "nested deeper than"}};
+  for (const auto& [index, named] : cases) {
+    SCOPED_TRACE(index.substr(0, 60));
+    write("set/index.json", index);
+    const Result r = run("agree set/index.json --out agree.json");
+    EXPECT_EQ(r.status, 2) << r.err;
+    ASSERT_EQ(lines(r.err).size(), 1u) << r.err;
+    EXPECT_NE(r.err.find("index.json"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(named), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(path("agree.json")));
+  }
+}
+
+// An oracle report (agree --oracle-dir) or an agree report (--merge) that nests
+// without end is refused the same way, not read into a stack overflow.
+TEST_F(Cli, AgreeRefusesDeeplyNestedReports) {
+  const std::string deep = "{\"x\": " + std::string(100000, '[') + std::string(100000, ']') + "}";
+  write("deep.json", deep);
+  const Result merged = run("agree --merge deep.json");
+  EXPECT_EQ(merged.status, 2) << merged.err;
+  EXPECT_NE(merged.err.find("deep.json"), std::string::npos) << merged.err;
+  write("apart.json", kTwoApart);
+  fs::create_directories(path("oracles"));
+  write("oracles/apart.oracle.json", deep);
+  const Result cached = run("agree apart.json --oracle-dir oracles");
+  EXPECT_EQ(cached.status, 2) << cached.err;
+  EXPECT_NE(cached.err.find("apart.oracle.json"), std::string::npos) << cached.err;
+  EXPECT_NE(cached.err.find("nested deeper than"), std::string::npos) << cached.err;
 }
 
 TEST_F(Cli, UndefinedPrecisionAndRecallAreNull) {

@@ -31,6 +31,26 @@ std::string field(const std::string& f) {
   return scene(box("B1", R"({"type": "box", "size": [1, 1, 1]})", R"({"position": [0, 0, 0.5]})", ", " + f));
 }
 
+// `n` boxes "B0".."B<n-1>", side by side (the limit on objects per file).
+std::string manyBoxes(int n) {
+  std::string objects;
+  for (int i = 0; i < n; ++i) {
+    if (i > 0) objects += ", ";
+    std::string id = "B", position = R"({"position": [)";
+    id += std::to_string(i);
+    position += std::to_string(0.2 * i) + ", 0, 0.05]}";
+    objects += box(id, R"({"type": "box", "size": [0.1, 0.1, 0.1]})", position);
+  }
+  return objects;
+}
+// `n` points on a unit circle and two poles, as a JSON list (the limit on convex vertices).
+std::string manyPoints(int n) {
+  std::string list = "[[0, 0, 1], [0, 0, -1]";
+  for (int i = 2; i < n; ++i)
+    list += ", [" + std::to_string(std::cos(i * 1e-4)) + ", " + std::to_string(std::sin(i * 1e-4)) + ", 0]";
+  return list + "]";
+}
+
 struct BadCase {
   const char* name;
   std::string text;
@@ -168,6 +188,11 @@ std::vector<BadCase> badCases() {
       {"named_position_far", pose(R"({"position": {"x": 0, "y": -2e6, "z": 0}})"), "B1", "pose.position.y", "between"},
       {"container_far", scene(ok, R"("container": {"type": "iso20", "position": [1e300, 0, 0]}, )"), "",
        "container.position[0]", "between"},
+      {"too_many_objects", scene(manyBoxes(10001)), "", "objects", "at most 10000 objects, got 10001"},
+      {"convex_too_many_vertices", shape(R"({"type": "convex", "vertices": )" + manyPoints(100001) + "}"), "B1",
+       "shape.vertices", "at most 100000 vertices"},
+      {"too_many_segments", shape(R"({"type": "cylinder", "radius": 0.2, "height": 0.5, "segments": 1025})"), "B1",
+       "shape.segments", "between 3 and 1024"},
   };
 }
 
@@ -238,6 +263,8 @@ TEST_F(SceneErrors, TheValidBaseOfEveryCaseIsAccepted) {
       shape(R"({"type": "compound", "parts": [{"type": "box", "size": [1, 1, 1], "pose": {"position": [0, 0, 0], "rpy": [0, 0, 1]}}]})"),
       pose(R"({"position": [0, 0, 1e6], "orientation": [0, 0, 0, 3]})"),
       field(R"("mass": [2, 2], "friction": 0, "static": false, "extra": {"weights": [1, 1e-999]})"),
+      scene(manyBoxes(10000)),
+      shape(R"({"type": "cylinder", "radius": 0.2, "height": 0.5, "segments": 1024})"),
   };
   for (size_t i = 0; i < good.size(); ++i) {
     SCOPED_TRACE(good[i]);

@@ -295,6 +295,22 @@ TEST(RefineImpossible, BoxWedgedBetweenStaticWallsFails) {
   }
 }
 
+// Two identical boxes at the same pose on a floor (a duplicated detection):
+// every search separates them, and the floor stays.
+TEST(RefineDegenerate, IdenticalBoxesAtOnePoseAreSeparated) {
+  Scene scene;
+  scene.objects.push_back(box("floor", {4, 4, 0.1}, {0, 0, -0.05}, true));
+  scene.objects.push_back(box("a", {0.4, 0.4, 0.4}, {0, 0, 0.2}));
+  scene.objects.push_back(box("twin", {0.4, 0.4, 0.4}, {0, 0, 0.2}));
+  for (RefineMethod method : kAllMethods) {
+    SCOPED_TRACE(toString(method));
+    const RefineResult r = refine(scene, withMethod(method));
+    EXPECT_TRUE(r.success);
+    EXPECT_EQ(r.translations[0], Vec3::Zero());
+    EXPECT_LE(deepestPair(scene, r.translations), kOverlapTolerance);
+  }
+}
+
 // ---------------------------------------------------------------------------
 // (g) A y-up scene gives the same answer as the same scene rotated to z up.
 // R maps the z-up file frame to the y-up one: rotation by -90 degrees about x,

@@ -182,6 +182,7 @@ REPORTS = [
     ("refine --method slp --no-settle", "refine.schema.json",
      lambda o: o.stdout("refine", NOISY, "--method", "slp", "--no-settle")),
     ("refine named poses", "refine.schema.json", lambda o: o.stdout("refine", o.named_detected())),
+    ("refine floorless", "refine.schema.json", lambda o: o.stdout("refine", DATA / "refine" / "floorless_yup.json")),
     ("run --out", "run.schema.json", lambda o: o.file("run.json", "run", DETECTED)),
     ("validate overlapping", "validate.schema.json", lambda o: o.stdout("validate", DATA / "cli/overlap.json")),
     ("validate container", "validate.schema.json", lambda o: o.stdout("validate", TRUTH)),
@@ -231,6 +232,8 @@ def test_reports_exercise_the_optional_fields(outputs):
     assert {a["equilibrium"] for a in analyses} == {True, False}
     assert {doc["outcome"] for what, doc in made.items() if what.startswith("plan")} >= {"complete", "cannot_stand"}
     assert made["refine named poses"]["objects"][0]["pose"]["position"].keys() == {"x", "y", "z"}
+    assert made["refine floorless"]["refinement"]["unsupported"]
+    assert not made["refine detected"]["refinement"]["unsupported"]
     assert made["scan --no-noise --no-visibility"]["objects"][0]["visible_fraction"] is None
 
 
@@ -288,6 +291,9 @@ WRONG = [
     ("unknown plan outcome", "plan.schema.json", "plan truth", _set(["outcome"], "done")),
     ("refined scene without refinement", "refine.schema.json", "refine detected", _delete(["refinement"])),
     ("unknown refine method", "refine.schema.json", "refine detected", _set(["refinement", "method"], "auto")),
+    ("settling without its reach", "refine.schema.json", "refine detected", _delete(["refinement", "settle_reach"])),
+    ("unsupported not a list of ids", "refine.schema.json", "refine floorless",
+     _set(["refinement", "unsupported"], [1])),
     ("run analysis without safest", "run.schema.json", "run --out", _delete(["analysis", "safest"])),
     ("run scene object without shape", "run.schema.json", "run --out", _delete(["scene", "objects", 0, "shape"])),
     ("negative overlap depth", "validate.schema.json", "validate overlapping", _set(["overlaps", 0, "depth"], -0.1)),

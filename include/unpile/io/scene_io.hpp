@@ -29,6 +29,11 @@ struct SceneDocument {
 // Throws InputError naming file, object and field on any bad input.
 SceneDocument readScene(const std::string& path);
 SceneDocument parseScene(const nlohmann::json& json, const std::string& name);
+// The text of a scene file, read as readScene reads a file named `name`.
+SceneDocument parseSceneText(const std::string& text, const std::string& name);
+// Any other JSON input (a dataset index, an oracle or agree report), read with
+// the scene reader's guards (nesting, numbers out of range): InputError naming the file.
+nlohmann::json readJsonFile(const std::string& path);
 
 // The document's JSON with the poses of `scene` (same objects, possibly moved).
 nlohmann::json sceneJson(const SceneDocument& doc, const Scene& scene);

@@ -40,11 +40,23 @@ struct RefineOptions {
   bool settle = false;
 };
 
+// Settling lowers an object only when a static object lies below it within this
+// gap, directly or through objects resting on each other (m).
+constexpr double kSettleReach = 0.5;
+// Settling stops after this many LPs even if objects still move.
+constexpr int kSettleMaxLps = 40;
+
 struct RefineResult {
   bool success = false;          // no pair deeper than kOverlapTolerance remains
   RefineMethod method = RefineMethod::kSlp;  // the one that answered (kAuto: kDls or kSlp)
   int nodes = 0;                 // states expanded (A*, DLS) or LPs solved (SLP)
   int settle_lps = 0;            // LPs of the settling step, if asked for
+  int lp_failures = 0;           // LPs (slp, settling) CLP could not solve; each kept its starting point
+  bool settle_complete = false;  // settling ended because nothing moved, not at kSettleMaxLps
+  // Movable objects that settling left where they were: no static object below
+  // within kSettleReach (directly or through a chain of objects resting on each other).
+  std::vector<int> unsupported;
+  std::vector<std::string> unsupported_ids;
   double seconds = 0.0;
   std::vector<Vec3> translations;  // per object, world frame; zero for static ones
   double total_translation = 0.0;  // sum of |translation|, metres

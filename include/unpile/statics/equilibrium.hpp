@@ -66,6 +66,9 @@ struct LpCounts {
   long regional = 0;  // LPs over a region of a component (certificates, see canStand)
   long residual = 0;  // least-residual LPs
   long columns = 0;   // columns of all of them, summed
+  // LPs CLP stopped on without an answer (numerical trouble, iteration limit):
+  // each is taken as "cannot stand", the cautious answer, and reported.
+  long failed = 0;
 };
 
 // Answers "can these bodies stand?" for one scene and its contacts. Thread-safe.
