@@ -1,15 +1,19 @@
 // What the commands tell the user beside the contract's JSON: refine's
-// unresolved overlaps and unsupported objects, plan's table, compare's units, undefined rates in agree
-// reports, and progress lines that stay plain in a log file.
+// unresolved overlaps, unsupported objects and memory, plan's table, compare's
+// units, undefined rates in agree reports, and progress lines that stay plain
+// in a log file.
 #include <nlohmann/json.hpp>
 
 #include <gtest/gtest.h>
 
 #include "cli_fixture.hpp"
 
+#include <sys/resource.h>
+
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <random>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -78,6 +82,30 @@ TEST_F(Cli, RefineSettleWithoutAFloorLeavesTheBoxesAndNamesThem) {
   EXPECT_EQ(info["settle_reach"], 0.5);
   for (size_t i = 0; i < input["objects"].size(); ++i)
     EXPECT_EQ(refined["objects"][i]["pose"]["position"], input["objects"][i]["pose"]["position"]) << i;
+}
+
+// A* on 150 boxes thrown into a 2 x 2 x 1.4 m space (about a thousand overlapping
+// pairs, twice as many children per expansion) keeps only the states it expands: its
+// memory grows with --max-nodes, not with every child generated (which passed
+// 4 GB at --max-nodes 500). Measured as the child's peak resident size.
+TEST_F(Cli, AStarMemoryIsBoundedByItsNodeBudget) {
+  std::mt19937 random(3);
+  std::uniform_real_distribution<double> across(-1.0, 1.0), up(0.2, 1.2);
+  json scene = {{"objects", json::array()}};
+  scene["objects"].push_back(json::parse(
+      R"({"id": "floor", "static": true, "shape": {"type": "box", "size": [10, 10, 0.1]}, "pose": {"position": [0, 0, -0.05]}})"));
+  for (int i = 0; i < 150; ++i) {
+    const double x = across(random), y = across(random), z = up(random);
+    scene["objects"].push_back({{"id", "B" + std::to_string(i)},
+                                {"shape", {{"type", "box"}, {"size", {0.4, 0.4, 0.4}}}},
+                                {"pose", {{"position", {x, y, z}}}}});
+  }
+  write("heap.json", scene.dump());
+  const Result r = run("refine heap.json --method astar --max-nodes 100 --no-settle --out refined.json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  rusage usage{};
+  ASSERT_EQ(getrusage(RUSAGE_CHILDREN, &usage), 0);
+  EXPECT_LT(usage.ru_maxrss, 100 * 1024) << "peak resident kB";  // about 35 MB
 }
 
 // ---------------------------------------------------------------- plan
