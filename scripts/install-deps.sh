@@ -9,6 +9,7 @@ packages=(
   coinor-libclp-dev libbullet-dev libtbb-dev libembree-dev
   libgtest-dev libbenchmark-dev
   python3-dev pybind11-dev python3-numpy python3-pytest python3-jsonschema
+  clang-14 libclang-rt-14-dev
 )
 
 missing=()

@@ -47,6 +47,9 @@ if(simulation_sources)
   unpile_test(simulation_tests SOURCES ${simulation_sources} LIBS unpile::simulation unpile::io)
 endif()
 
+# Fuzz harnesses: their corpora replayed here; libFuzzer programs with UNPILE_BUILD_FUZZERS.
+add_subdirectory(fuzz)
+
 # The installed package and the subproject build, as a user's project sees them.
 add_test(NAME package.installed_consumer
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package/consumer_test.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR}
