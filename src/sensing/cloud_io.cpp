@@ -6,6 +6,7 @@
 #include <charconv>
 #include <cstring>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -46,6 +47,16 @@ std::string oneLine(std::string s) {
 
 [[noreturn]] void bad(const std::string& what) { throw std::runtime_error("point cloud: " + what); }
 
+// A whole-number header item within [lo, hi], or bad input naming it.
+std::uint64_t headerNumber(const std::string& item, const std::string& what, std::uint64_t lo, std::uint64_t hi) {
+  std::uint64_t v = 0;
+  const auto [end, ec] = std::from_chars(item.data(), item.data() + item.size(), v);
+  if (ec != std::errc() || end != item.data() + item.size() || v < lo || v > hi)
+    bad(what + " must be a whole number from " + std::to_string(lo) + " to " + std::to_string(hi) + ", got '" +
+        oneLine(item) + "'");
+  return v;
+}
+
 struct Field {
   std::string name;
   char type = 'F';  // F, U, I
@@ -85,7 +96,7 @@ std::vector<LabelledPoint> readRows(const std::string& bytes, std::size_t pos, c
   }
   if (ix < 0 || iy < 0 || iz < 0) bad("no x y z fields");
   std::vector<LabelledPoint> points;
-  points.reserve(count);
+  points.reserve(std::min(count, bytes.size()));  // the header's count is only believed as far as the bytes go
   std::vector<double> values;
   std::istringstream text(binary ? std::string() : bytes.substr(pos));
   std::size_t row_size = 0;
@@ -118,6 +129,8 @@ std::vector<LabelledPoint> readRows(const std::string& bytes, std::size_t pos, c
     p.x = static_cast<float>(at(ix));
     p.y = static_cast<float>(at(iy));
     p.z = static_cast<float>(at(iz));
+    if (il >= 0 && !(at(il) >= 0.0 && at(il) <= std::numeric_limits<std::uint32_t>::max()))
+      bad("label out of range (0 to 2^32 - 1)");
     p.label = il >= 0 ? static_cast<std::uint32_t>(at(il)) : 0u;
     points.push_back(p);
   }
@@ -142,12 +155,12 @@ std::vector<LabelledPoint> decodePcd(const std::string& bytes) {
     } else if (key == "SIZE" || key == "TYPE" || key == "COUNT") {
       if (items.size() != fields.size()) bad("PCD " + key + " does not match FIELDS");
       for (std::size_t k = 0; k < items.size(); ++k) {
-        if (key == "SIZE") fields[k].size = std::stoi(items[k]);
+        if (key == "SIZE") fields[k].size = static_cast<int>(headerNumber(items[k], "PCD SIZE", 1, 8));
         if (key == "TYPE") fields[k].type = items[k].empty() ? '?' : items[k][0];
-        if (key == "COUNT") fields[k].count = std::stoi(items[k]);
+        if (key == "COUNT") fields[k].count = static_cast<int>(headerNumber(items[k], "PCD COUNT", 1, 65536));
       }
     } else if (key == "POINTS" && !items.empty()) {
-      points = std::stoull(items[0]);
+      points = headerNumber(items[0], "PCD POINTS", 0, std::numeric_limits<std::uint32_t>::max());
     } else if (key == "DATA") {
       if (items.empty()) bad("PCD DATA without a kind");
       if (items[0] == "ascii") return readRows(bytes, pos, fields, points, false);
