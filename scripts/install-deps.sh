@@ -11,6 +11,7 @@ packages=(
   libgtest-dev libbenchmark-dev
   python3-dev pybind11-dev python3-numpy python3-pytest python3-jsonschema
   graphviz chromium libmujoco-dev liburdfdom-dev libassimp-dev python3-matplotlib nodejs
+  clang-14 libclang-rt-14-dev
 )
 
 missing=()

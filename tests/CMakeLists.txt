@@ -59,6 +59,9 @@ find_package(urdfdom REQUIRED)
 unpile_test(exchange_tests SOURCES ${exchange_sources}
             LIBS unpile::exchange unpile::io unpile::simulation mujoco::mujoco urdfdom::urdfdom_model assimp::assimp)
 
+# Fuzz harnesses: their corpora replayed here; libFuzzer programs with UNPILE_BUILD_FUZZERS.
+add_subdirectory(fuzz)
+
 # The installed package and the subproject build, as a user's project sees them.
 add_test(NAME package.installed_consumer
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package/consumer_test.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR}

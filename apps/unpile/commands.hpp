@@ -15,8 +15,6 @@ using Action = std::function<int()>;
 
 // readScene, with the reader's warnings (likely misspelt fields) on stderr.
 SceneDocument loadScene(const std::string& path);
-// A JSON file that is not a scene (an analysis, plan, oracle or agree report); bad input exits 2.
-nlohmann::json readJsonReport(const std::string& path);
 
 Action addValidate(CLI::App& app);
 Action addRefine(CLI::App& app);

@@ -21,14 +21,6 @@ SceneDocument loadScene(const std::string& path) {
   return doc;
 }
 
-nlohmann::json readJsonReport(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path, "", "", "cannot open the file");
-  nlohmann::json report = nlohmann::json::parse(in, nullptr, false);
-  if (report.is_discarded()) throw InputError(path, "", "", "unreadable JSON");
-  return report;
-}
-
 }  // namespace unpile::cli
 
 int main(int argc, char** argv) {

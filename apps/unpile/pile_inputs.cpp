@@ -6,7 +6,6 @@
 #include <unpile/core/error.hpp>
 
 #include <filesystem>
-#include <fstream>
 
 namespace unpile::cli {
 
@@ -21,12 +20,19 @@ std::vector<std::string> expandScenes(const std::vector<std::string>& inputs) {
   std::vector<std::string> scenes;
   for (const std::string& path : inputs) {
     if (path != "-" && std::filesystem::path(path).filename() == "index.json") {
-      std::ifstream in(path);
-      nlohmann::json index = nlohmann::json::parse(in, nullptr, false);
+      const nlohmann::json index = readJsonFile(path);
       if (index.is_object() && index.contains("piles") && !index.contains("objects")) {
-        for (const nlohmann::json& e : index["piles"])
-          if (e.contains("file") && e["file"].is_string())
-            scenes.push_back((std::filesystem::path(path).parent_path() / e["file"].get<std::string>()).string());
+        const nlohmann::json& piles = index["piles"];
+        if (!piles.is_array()) throw InputError(path, "", "piles", "must be an array of pile entries");
+        for (size_t k = 0; k < piles.size(); ++k) {
+          const nlohmann::json& e = piles[k];
+          const std::string field = "piles[" + std::to_string(k) + "].file";
+          if (!e.is_object() || !e.contains("file")) throw InputError(path, "", field, "missing");
+          if (e["file"].is_null()) continue;  // a pile that failed to generate
+          if (!e["file"].is_string() || e["file"].get<std::string>().empty())
+            throw InputError(path, "", field, "must be a file name (or null for a failed pile)");
+          scenes.push_back((std::filesystem::path(path).parent_path() / e["file"].get<std::string>()).string());
+        }
         continue;
       }
     }
@@ -41,7 +47,7 @@ OracleResult oracleOf(const std::string& path, const SceneDocument& doc, const O
   const std::filesystem::path cached =
       std::filesystem::path(oracle_dir) / (std::filesystem::path(path).stem().string() + ".oracle.json");
   if (std::filesystem::exists(cached)) {
-    const nlohmann::json report = readJsonReport(cached.string());
+    const nlohmann::json report = readJsonFile(cached.string());
     try {
       return oracleFromJson(doc.scene, report, oracle);
     } catch (const std::invalid_argument& e) {

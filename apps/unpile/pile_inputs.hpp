@@ -15,7 +15,7 @@ namespace unpile::cli {
 std::string generationKind(const SceneDocument& doc);
 
 // Scene files to run; a dataset index (a JSON object with "piles" and no
-// "objects") stands for the piles it lists.
+// "objects") stands for the piles it lists. A failed pile's entry has "file": null.
 std::vector<std::string> expandScenes(const std::vector<std::string>& inputs);
 
 // The oracle of a pile: read from `oracle_dir`/<pile>.oracle.json when it is

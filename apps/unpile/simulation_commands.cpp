@@ -8,6 +8,7 @@
 
 #include <unpile/core/error.hpp>
 #include <unpile/decision/decision.hpp>
+#include <unpile/io/limits.hpp>
 #include <unpile/io/scene_io.hpp>
 #include <unpile/simulation/agreement.hpp>
 #include <unpile/simulation/dataset.hpp>
@@ -169,7 +170,7 @@ Action addGenerate(CLI::App& app) {
     app.add_option(f.name, f.text, std::string(interval_help[k]) + ", MIN:MAX or one value (default " +
                                        showInterval(*f.target) + ")");
   }
-  app.add_option("--segments", opts->segments, "polygon edges of cylinders and barrels")->check(between(3, 4096));
+  app.add_option("--segments", opts->segments, "polygon edges of cylinders and barrels")->check(between(3, kMaxSegments));
   app.add_option("--base-friction", opts->base_friction, "friction of floor, walls and pallet")->check(nonNegative());
   app.add_option("--time-step", opts->physics.time_step, "physics time step, s (default 1/240)")
       ->check(between(1e-5, 0.1));
@@ -364,7 +365,7 @@ Action addAgree(CLI::App& app) {
     std::vector<PileAgreement> piles;
     if (*merge) {
       for (const std::string& path : *inputs) {
-        const nlohmann::json report = readJsonReport(path);
+        const nlohmann::json report = readJsonFile(path);
         try {
           for (PileAgreement& p : agreementFromJson(report)) piles.push_back(std::move(p));
         } catch (const std::invalid_argument& e) {

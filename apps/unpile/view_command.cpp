@@ -60,8 +60,8 @@ Action addView(CLI::App& app) {
     checkWritable(a->out);
     const SceneDocument doc = loadScene(a->scene);
     std::optional<NamedJson> report, plan;
-    if (!a->report.empty()) report = NamedJson{a->report, readJsonReport(a->report)};
-    if (!a->plan.empty()) plan = NamedJson{a->plan, readJsonReport(a->plan)};
+    if (!a->report.empty()) report = NamedJson{a->report, readJsonFile(a->report)};
+    if (!a->plan.empty()) plan = NamedJson{a->plan, readJsonFile(a->plan)};
     writeText(viewerHtml(viewData(doc, report, plan, sceneCloud(doc, a->cloud_points))), a->out);
     return 0;
   };

@@ -68,7 +68,7 @@ Vec3List sceneCloud(const SceneDocument& doc) {
 // A --probabilities file: {"pairs": [{"from": ID, "to": ID, "p": P}, ...]} (the
 // "pairs" of a decide report), every ordered pair of the movable objects once.
 SupportMatrix probabilitiesFile(const std::string& path, const std::vector<std::string>& ids) {
-  const nlohmann::json j = readJsonReport(path);
+  const nlohmann::json j = readJsonFile(path);
   if (!j.is_object() || !j.contains("pairs") || !j["pairs"].is_array())
     throw InputError(path, "", "pairs", "must be a list of {\"from\", \"to\", \"p\"}");
   std::map<std::string, int> index;
