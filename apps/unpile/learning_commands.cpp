@@ -49,7 +49,7 @@ std::vector<TrainingRow> pileRows(const DatasetArgs& a, const std::string& path,
     throw InputError("unpile dataset", "", "--sensor", e.what());
   }
   scaleResolution(scan_options.sensor, a.resolution_scale);
-  scan_options.X_WS = stationPose(doc, ScanStation{});
+  scan_options.X_WS = stationPose(doc, ScanStation{}, scan_options.sensor);
   scan_options.seed = splitmix64(a.seed ^ splitmix64(pile_index));
   const ScanResult scanned = scan(doc.scene, scan_options);
   Vec3List cloud_W;

@@ -7,7 +7,6 @@
 #include <unpile/statics/equilibrium.hpp>
 
 #include <algorithm>
-#include <fstream>
 #include <iostream>
 #include <map>
 #include <string>

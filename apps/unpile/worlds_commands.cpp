@@ -10,6 +10,7 @@
 #include <unpile/report/decide_report.hpp>
 #include <unpile/sensing/cloud_io.hpp>
 
+#include <cmath>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -47,10 +48,13 @@ Vec3List sceneCloud(const SceneDocument& doc) {
   const std::filesystem::path path = cloudPath(doc);
   std::vector<LabelledPoint> points;
   try {
-    points = readCloud(path.string());
+    points = readCloud(path.string()).points;
   } catch (const std::exception& e) {
     throw InputError(doc.name, "", "cloud", path.string() + ": " + e.what());
   }
+  std::erase_if(points, [](const LabelledPoint& p) {  // an organized cloud's misses
+    return !std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z);
+  });
   const Vec3List cloud_W = cloudInWorld(doc, points);
   for (int i : doc.scene.movableObjects()) {
     const Aabb box = doc.scene.objects[i].aabb();

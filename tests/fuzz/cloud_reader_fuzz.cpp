@@ -16,13 +16,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string bytes(reinterpret_cast<const char*>(data) + 1, size - 1);
   std::vector<LabelledPoint> points;
   try {
-    points = decodeCloud(bytes, format);
+    points = decodeCloud(bytes, format).points;
   } catch (const std::runtime_error&) {
     return 0;
   }
   auto same = [](float a, float b) { return a == b || (std::isnan(a) && std::isnan(b)); };
   for (bool binary : {false, true}) {
-    const std::vector<LabelledPoint> again = decodeCloud(encodeCloud(points, format, binary), format);
+    const std::vector<LabelledPoint> again = decodeCloud(encodeCloud(points, format, binary), format).points;
     FUZZ_CHECK(again.size() == points.size());
     for (size_t i = 0; i < points.size(); ++i) {
       FUZZ_CHECK(again[i].label == points[i].label);
