@@ -10,6 +10,7 @@
 
 #include "../common/test_scenes.hpp"
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -38,6 +39,21 @@ void expectSameReport(const SupportReport& a, const SupportReport& b) {
   EXPECT_EQ(a.undetermined, b.undetermined);
   EXPECT_EQ(a.supports, b.supports);
 }
+
+// Two solvers of a pile with side friction: the default (certificates) and the
+// plain one (every query one LP), whose verdicts the default must give.
+struct SolverPair {
+  explicit SolverPair(const Scene& scene) : contacts(findContacts(scene)) {
+    StaticsOptions side;
+    side.side_friction = true;
+    StaticsOptions plain_options = side;
+    plain_options.regional_certificates = false;
+    regional = std::make_unique<EquilibriumSolver>(scene, contacts, side);
+    plain = std::make_unique<EquilibriumSolver>(scene, contacts, plain_options);
+  }
+  std::vector<Contact> contacts;
+  std::unique_ptr<EquilibriumSolver> regional, plain;
+};
 
 // Every support set of the default (regional) analysis equals that of the plain
 // one, and the regional path did run: each pile is one component of 8 or more.
@@ -70,13 +86,9 @@ TEST(SettledPiles, EachRemovalVerdictMatchesTheWholeLp) {
   for (const char* name : kPiles) {
     SCOPED_TRACE(name);
     const Scene scene = settledPile(name);
-    const std::vector<Contact> contacts = findContacts(scene);
-    StaticsOptions side;
-    side.side_friction = true;
-    StaticsOptions plain_options = side;
-    plain_options.regional_certificates = false;
-    EquilibriumSolver regional(scene, contacts, side);
-    const EquilibriumSolver plain(scene, contacts, plain_options);
+    const SolverPair solvers(scene);
+    EquilibriumSolver& regional = *solvers.regional;
+    const EquilibriumSolver& plain = *solvers.plain;
     const int n = static_cast<int>(scene.objects.size());
     std::vector<int> movable;
     for (int i = 0; i < n; ++i)
@@ -104,13 +116,9 @@ TEST(SettledPiles, AdvancedReferenceGivesThePlainVerdicts) {
   for (const char* name : kPiles) {
     SCOPED_TRACE(name);
     const Scene scene = settledPile(name);
-    const std::vector<Contact> contacts = findContacts(scene);
-    StaticsOptions side;
-    side.side_friction = true;
-    StaticsOptions plain_options = side;
-    plain_options.regional_certificates = false;
-    EquilibriumSolver regional(scene, contacts, side);
-    const EquilibriumSolver plain(scene, contacts, plain_options);
+    const SolverPair solvers(scene);
+    EquilibriumSolver& regional = *solvers.regional;
+    const EquilibriumSolver& plain = *solvers.plain;
     const int n = static_cast<int>(scene.objects.size());
     const std::vector<int> movable = scene.movableObjects();
     if (!regional.setReference(movable, std::vector<char>(n, 0))) continue;
