@@ -4,8 +4,8 @@
 # finding aborts the test that made it and so fails CI. Then, with clang, a
 # bounded libFuzzer run of each harness (UNPILE_FUZZ_SECONDS each).
 #
-#   scripts/run-sanitizers.sh          the library's unit tests and the fuzz corpora
-#                                      (what CI runs: about 10 minutes on 2 cores)
+#   scripts/run-sanitizers.sh          the library's unit tests and the fuzz corpora,
+#                                      without the CLI (what CI runs)
 #   scripts/run-sanitizers.sh --all    every C++ test program, the CLI's included
 #
 # UNPILE_FUZZ_SECONDS defaults to 0 (no libFuzzer run) on CI, whose 30 minutes
@@ -22,6 +22,7 @@ cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=address,undefined" \
   -DUNPILE_BUILD_PYTHON=OFF -DUNPILE_BUILD_BENCHMARKS=OFF ${CMAKE_CXX_COMPILER_LAUNCHER:+-DCMAKE_CXX_COMPILER_LAUNCHER=$CMAKE_CXX_COMPILER_LAUNCHER}
 if [ "${1:-}" = "--all" ]; then
+  cmake -S . -B build-sanitize -DUNPILE_TESTS_BUILD_CLI=ON
   cmake --build build-sanitize -j"$jobs"
   skip='^(package|schema)\.'
 else
@@ -30,6 +31,7 @@ else
   targets=(core_tests geometry_tests scene_tests io_tests refine_tests contacts_tests statics_tests
            decision_tests sensing_tests worlds_tests)
   for h in scene_reader hull sat contacts statics cloud_reader; do targets+=(fuzz_replay_"$h"); done
+  cmake -S . -B build-sanitize -DUNPILE_TESTS_BUILD_CLI=OFF  # the tests that run the CLI are left out below
   cmake --build build-sanitize -j"$jobs" --target "${targets[@]}"
   skip='_NOT_BUILT|^(package|schema|view|plots)\.|^Cli\.'
 fi

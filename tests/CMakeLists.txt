@@ -8,7 +8,9 @@ function(unpile_test name)
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE UNPILE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
                                              UNPILE_BINARY="$<TARGET_FILE:unpile_cli>")
-  add_dependencies(${name} unpile_cli)
+  if(UNPILE_TESTS_BUILD_CLI)
+    add_dependencies(${name} unpile_cli)
+  endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
