@@ -1,18 +1,18 @@
 #!/usr/bin/env bash
 # The C++ tests under AddressSanitizer and UndefinedBehaviorSanitizer
 # (docs/hardening.md): a build of its own in build-sanitize (-O1 -g), where any
-# finding aborts the test that made it and so fails CI. Then, with clang, a
+# finding aborts the test that made it and so fails the run. Then, with clang, a
 # bounded libFuzzer run of each harness (UNPILE_FUZZ_SECONDS each).
 #
 #   scripts/run-sanitizers.sh          the library's unit tests and the fuzz corpora,
-#                                      without the CLI (what CI runs)
+#                                      without the CLI
 #   scripts/run-sanitizers.sh --all    every C++ test program, the CLI's included
 #
-# UNPILE_FUZZ_SECONDS defaults to 0 (no libFuzzer run) on CI, whose 30 minutes
-# the two builds and the suites already use, and to 30 elsewhere. The Python
+# UNPILE_FUZZ_SECONDS defaults to 30, and to 0 (no libFuzzer run) with CI=true.
+# Not part of .ci/run: its own build would take CI past 30 minutes. The Python
 # module, the benchmarks and the package tests are left out: they run the same
 # library code as the main suite, and the sanitizer runtime is not loaded into
-# the Python interpreter. Called by .ci/run after the main tests.
+# the Python interpreter.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs="$(nproc)"
