@@ -5,11 +5,9 @@
 #include "view_data.hpp"
 
 #include <unpile/core/error.hpp>
-#include <unpile/sensing/cloud_io.hpp>
+#include <unpile/learning/support_model.hpp>
 
 #include <algorithm>
-#include <cmath>
-#include <filesystem>
 #include <memory>
 
 namespace unpile::cli {
@@ -22,25 +20,12 @@ struct ViewArgs {
 
 // The scene's "cloud" in unpile's frame, every k-th point so that at most `limit` are kept.
 Vec3List sceneCloud(const SceneDocument& doc, int limit) {
-  const auto field = doc.json.find("cloud");
-  if (field == doc.json.end() || field->is_null() || limit == 0) return {};
-  if (!field->is_string()) throw InputError(doc.name, "", "cloud", "expected a string (a PCD or PLY file)");
-  std::filesystem::path path = field->get<std::string>();
-  if (path.is_relative() && doc.name != "-") path = std::filesystem::path(doc.name).parent_path() / path;
-  if (!std::filesystem::is_regular_file(path)) throw InputError(doc.name, "", "cloud", "no such file: " + path.string());
-  std::vector<LabelledPoint> points;
-  try {
-    points = readCloud(path.string()).points;
-  } catch (const std::exception& e) {
-    throw InputError(doc.name, "", "cloud", path.string() + ": " + e.what());
-  }
-  std::erase_if(points, [](const LabelledPoint& p) {  // an organized cloud's rays without a return
-    return !std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z);
-  });
+  if (limit == 0) return {};
+  const Vec3List points = readSceneCloud(doc).value_or(Vec3List{});
   const std::size_t stride = (points.size() + limit - 1) / limit;
   Vec3List out;
   for (std::size_t k = 0; k < points.size(); k += std::max<std::size_t>(stride, 1))
-    out.push_back(doc.q_IS * Vec3(points[k].x, points[k].y, points[k].z));
+    out.push_back(points[k]);
   return out;
 }
 

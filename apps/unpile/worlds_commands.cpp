@@ -8,10 +8,7 @@
 #include <unpile/core/error.hpp>
 #include <unpile/learning/support_model.hpp>
 #include <unpile/report/decide_report.hpp>
-#include <unpile/sensing/cloud_io.hpp>
 
-#include <cmath>
-#include <filesystem>
 #include <map>
 #include <memory>
 
@@ -30,43 +27,24 @@ struct DecideArgs {
   AnalysisFlags analysis;
 };
 
-// The scene's "cloud" field, relative to the scene file's folder.
-std::filesystem::path cloudPath(const SceneDocument& doc) {
-  const auto field = doc.json.find("cloud");
-  if (field == doc.json.end() || field->is_null())
+Vec3List sceneCloud(const SceneDocument& doc) {
+  std::optional<Vec3List> cloud_W = readSceneCloud(doc);
+  if (!cloud_W)
     throw InputError(doc.name, "", "cloud",
                      "decide needs the scan of the detected objects (unpile scan --scene-out sets the field), "
                      "or --probabilities FILE, or --complete when every object of the pile is in the scene");
-  if (!field->is_string() || field->get<std::string>().empty())
-    throw InputError(doc.name, "", "cloud", "must be the path of a PCD or PLY file");
-  const std::filesystem::path path = field->get<std::string>();
-  const std::filesystem::path base = doc.name == "-" ? std::filesystem::path() : std::filesystem::path(doc.name).parent_path();
-  return path.is_absolute() ? path : base / path;
-}
-
-Vec3List sceneCloud(const SceneDocument& doc) {
-  const std::filesystem::path path = cloudPath(doc);
-  std::vector<LabelledPoint> points;
-  try {
-    points = readCloud(path.string()).points;
-  } catch (const std::exception& e) {
-    throw InputError(doc.name, "", "cloud", path.string() + ": " + e.what());
-  }
-  std::erase_if(points, [](const LabelledPoint& p) {  // an organized cloud's misses
-    return !std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z);
-  });
-  const Vec3List cloud_W = cloudInWorld(doc, points);
   for (int i : doc.scene.movableObjects()) {
     const Aabb box = doc.scene.objects[i].aabb();
-    const bool seen = std::any_of(cloud_W.begin(), cloud_W.end(), [&](const Vec3& p) {
+    const bool seen = std::any_of(cloud_W->begin(), cloud_W->end(), [&](const Vec3& p) {
       return ((p.array() >= box.min.array() - kCloudMatchMargin) && (p.array() <= box.max.array() + kCloudMatchMargin))
           .all();
     });
     if (!seen)
       throw InputError(doc.name, doc.scene.objects[i].id, "cloud",
-                       "no point of " + path.string() + " lies on or near this object: not the scan of this scene");
+                       "no point of " + doc.json["cloud"].get<std::string>() +
+                           " lies on or near this object: not the scan of this scene");
   }
-  return cloud_W;
+  return *std::move(cloud_W);
 }
 
 // A --probabilities file: {"pairs": [{"from": ID, "to": ID, "p": P}, ...]} (the

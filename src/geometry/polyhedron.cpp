@@ -19,7 +19,6 @@ extern "C" {
 
 namespace unpile {
 
-constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 void addDistinctAxis(Vec3List& axes, const Vec3& axis) {
   for (const Vec3& a : axes)

@@ -9,7 +9,6 @@
 namespace unpile {
 namespace {
 
-constexpr double kInfinity = std::numeric_limits<double>::infinity();
 // Support values closer than this (m) count as tied (parallel faces); an arc
 // skipped on a tie can miss a facet only by about this much.
 constexpr double kTieTolerance = 1e-13;

@@ -22,11 +22,6 @@ using nlohmann::json;
 
 constexpr int kDefaultSegments = 36;
 
-// Mesh files are named relative to the scene file's folder (stdin: the working folder).
-std::filesystem::path meshFolder(const std::string& scene_name) {
-  return scene_name == "-" ? std::filesystem::path(".") : std::filesystem::path(scene_name).parent_path();
-}
-
 struct Defaults {
   double mass_min = 1.0, mass_max = 50.0;
   double friction = 0.5;
@@ -88,7 +83,7 @@ Isometry3 readPose(const FieldContext& ctx, const json& pose) {
 std::vector<Vec3List> readMesh(const FieldContext& ctx, const json& shape, const std::filesystem::path& folder) {
   std::filesystem::path file = ctx.string(ctx.required(shape, "file"), "file");
   if (file.empty()) ctx.fail("file", "must name a mesh file");
-  if (file.is_relative()) file = folder / file;
+  if (file.is_relative()) file = (folder / file).lexically_normal();
   double scale = 1.0;
   if (const json* s = ctx.optional(shape, "scale")) scale = ctx.positive(*s, "scale");
   if (!std::filesystem::is_regular_file(file)) ctx.fail("file", "no such file: " + file.string());
@@ -409,7 +404,7 @@ SceneDocument parseScene(const json& input, const std::string& name) {
     ctx.fail("objects", "at most " + std::to_string(kMaxObjects) + " objects, got " + std::to_string(objects.size()));
   std::set<std::string> ids;
   for (size_t k = 0; k < objects.size(); ++k) {
-    SceneObject o = readObject(name, objects[k], k, defaults, X_IS, meshFolder(name));
+    SceneObject o = readObject(name, objects[k], k, defaults, X_IS, sceneFolder(name));
     if (!ids.insert(o.id).second) FieldContext(name, o.id).fail("id", "duplicate id");
     doc.object_of_entry.push_back(static_cast<int>(doc.scene.objects.size()));
     doc.scene.objects.push_back(std::move(o));

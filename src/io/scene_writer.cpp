@@ -35,12 +35,15 @@ nlohmann::json sceneJson(const SceneDocument& doc, const Scene& scene) {
   return out;
 }
 
+std::filesystem::path sceneFolder(const std::string& scene_name) {
+  const std::filesystem::path folder =
+      scene_name.empty() || scene_name == "-" ? std::filesystem::path() : std::filesystem::path(scene_name).parent_path();
+  return folder.empty() ? std::filesystem::path(".") : folder;
+}
+
 nlohmann::json relocated(nlohmann::json scene_json, const SceneDocument& doc, const std::string& destination) {
   namespace fs = std::filesystem;
-  auto folderOf = [](const std::string& file) {
-    const fs::path folder = file.empty() || file == "-" ? fs::path(".") : fs::path(file).parent_path();
-    return fs::absolute(folder.empty() ? fs::path(".") : folder).lexically_normal();
-  };
+  auto folderOf = [](const std::string& file) { return fs::absolute(sceneFolder(file)).lexically_normal(); };
   const fs::path from = folderOf(doc.name), to = folderOf(destination);
   if (from == to) return scene_json;  // names stay as the author wrote them
   auto rename = [&](nlohmann::json& holder, const char* field) {

@@ -41,6 +41,26 @@ Vec3List cloudInWorld(const SceneDocument& doc, const std::vector<LabelledPoint>
   return points;
 }
 
+std::optional<Vec3List> readSceneCloud(const SceneDocument& doc) {
+  const auto field = doc.json.find("cloud");
+  if (field == doc.json.end() || field->is_null()) return std::nullopt;
+  if (!field->is_string() || field->get<std::string>().empty())
+    throw InputError(doc.name, "", "cloud", "must be the path of a PCD or PLY file");
+  std::filesystem::path path = field->get<std::string>();
+  if (path.is_relative()) path = (sceneFolder(doc.name) / path).lexically_normal();
+  if (!std::filesystem::is_regular_file(path)) throw InputError(doc.name, "", "cloud", "no such file: " + path.string());
+  std::vector<LabelledPoint> points;
+  try {
+    points = readCloud(path.string()).points;
+  } catch (const std::exception& e) {
+    throw InputError(doc.name, "", "cloud", path.string() + ": " + e.what());
+  }
+  std::erase_if(points, [](const LabelledPoint& p) {
+    return !std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z);
+  });
+  return cloudInWorld(doc, points);
+}
+
 FeatureScaling FeatureScaling::fit(const std::vector<PairFeatures>& rows) {
   FeatureScaling s;
   s.scale.fill(1.0);

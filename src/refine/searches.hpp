@@ -5,6 +5,9 @@
 
 namespace unpile::refine_detail {
 
+// m, left between pairs that overlapped when the searches separate them.
+inline constexpr double kClearance = 1e-8;
+
 struct SearchOutcome {
   std::vector<Vec3> translations;
   int nodes = 0;

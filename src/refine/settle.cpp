@@ -23,7 +23,6 @@ namespace unpile::refine_detail {
 namespace {
 
 constexpr double kReach = kSettleReach / 2;  // m, largest drop per LP; pairs within 2 * kReach are seen
-constexpr double kClearance = 1e-8;          // m
 constexpr double kVerticalPlaneNz = 1e-6;    // |n_z| below this: vertical motion cannot close the gap
 constexpr double kSettled = 1e-7;            // m, total drop that ends the loop
 

@@ -28,7 +28,6 @@
 namespace unpile::refine_detail {
 namespace {
 
-constexpr double kClearance = 1e-8;           // m, left between pairs that overlapped
 constexpr double kSlackWeight = 1e3;          // cost of 1 m of unresolved overlap
 constexpr double kInitialTrustRegion = 0.05;  // m, per axis
 constexpr double kNormWeight = 1.0;           // per metre of polyhedral norm

@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
@@ -34,6 +35,11 @@ SceneDocument parseSceneText(const std::string& text, const std::string& name);
 // Any other JSON input (a dataset index, an oracle or agree report), read with
 // the scene reader's guards (nesting, numbers out of range): InputError naming the file.
 nlohmann::json readJsonFile(const std::string& path);
+
+// The folder that the files a scene names (mesh shapes, the cloud) are read
+// from when their names are relative: the scene file's own folder, the working
+// folder for stdin ("-") or a bare file name.
+std::filesystem::path sceneFolder(const std::string& scene_name);
 
 // The document's JSON with the poses of `scene` (same objects, possibly moved).
 nlohmann::json sceneJson(const SceneDocument& doc, const Scene& scene);

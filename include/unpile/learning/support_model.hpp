@@ -11,6 +11,7 @@
 
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -30,6 +31,12 @@ Learner learnerFromName(const std::string& name);
 
 // The points of a cloud file (in the scene file's frame) in the internal z-up frame.
 Vec3List cloudInWorld(const SceneDocument& doc, const std::vector<LabelledPoint>& cloud);
+
+// The scan that the scene's "cloud" field names (relative to sceneFolder), in the
+// internal z-up frame, without an organized cloud's rays that had no return;
+// nullopt when the scene names no cloud. A missing or unreadable file is an
+// InputError naming the scene and the field.
+std::optional<Vec3List> readSceneCloud(const SceneDocument& doc);
 
 // Standardisation of the features learned from the training rows: x' = (x - mean) / scale.
 struct FeatureScaling {
