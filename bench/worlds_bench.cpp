@@ -27,8 +27,7 @@ void BM_CountConsistentWorlds(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(count = consistentWorldCount(n));
   state.counters["worlds"] = static_cast<double>(count);
 }
-BENCHMARK(BM_CountConsistentWorlds)->DenseRange(3, 7)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_CountConsistentWorlds)->Arg(8)->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_CountConsistentWorlds)->DenseRange(3, 8)->Unit(benchmark::kMillisecond);
 
 // Exact marginals and expected costs, and the choice: what `decide --method exact` computes.
 void BM_ExactDecision(benchmark::State& state) {
@@ -37,8 +36,7 @@ void BM_ExactDecision(benchmark::State& state) {
   options.method = DecisionMethod::kExact;
   for (auto _ : state) benchmark::DoNotOptimize(decideRemoval(m, {}, options).choice);
 }
-BENCHMARK(BM_ExactDecision)->DenseRange(3, 7)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_ExactDecision)->Arg(8)->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ExactDecision)->DenseRange(3, 8)->Unit(benchmark::kMillisecond);
 
 // The default sampled estimate (20000 worlds after 1000 sweeps).
 void BM_SampledDecision(benchmark::State& state) {

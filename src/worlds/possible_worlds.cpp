@@ -1,6 +1,7 @@
 #include <unpile/worlds/possible_worlds.hpp>
 
 #include "insertion_internal.hpp"
+#include "last_two_internal.hpp"
 
 #include <bit>
 #include <stdexcept>
@@ -9,6 +10,7 @@
 namespace unpile {
 
 using worlds_internal::forEachInsertion;
+using worlds_internal::InsertionPairs;
 using worlds_internal::Relation;
 
 void World::set(int i, int j, bool value) {
@@ -40,12 +42,19 @@ void checkExactSize(int n) {
                                 " objects, not " + std::to_string(n));
 }
 
-std::uint64_t countFrom(const Relation& r, int k, int n) {
+// The last two objects together (last_two_internal.hpp): each insertion of the
+// first goes with a set of the second's under each relation between the two.
+std::uint64_t countLastTwo(const Relation& r, int k) {
+  const InsertionPairs c(r, k);
   std::uint64_t count = 0;
-  if (k + 1 == n) {
-    forEachInsertion(r, k, [&](std::uint64_t, std::uint64_t) { ++count; });
-    return count;
-  }
+  for (int x = 0; x < c.size(); ++x)
+    count += c.unrelated(x).count() + c.aSupportsB(x).count() + c.bSupportsA(x).count() + 1;
+  return count;
+}
+
+std::uint64_t countFrom(const Relation& r, int k, int n) {
+  if (k + 2 == n) return countLastTwo(r, k);
+  std::uint64_t count = 0;
   forEachInsertion(r, k, [&](std::uint64_t D, std::uint64_t U) {
     Relation next = r;
     next.insert(k, D, U);
@@ -76,7 +85,7 @@ std::uint64_t allWorldCount(int n) {
 
 std::uint64_t consistentWorldCount(int n) {
   checkExactSize(n);
-  return n == 0 ? 1 : countFrom(Relation{}, 0, n);
+  return n <= 1 ? 1 : countFrom(Relation{}, 0, n);
 }
 
 std::vector<World> consistentWorlds(int n) {

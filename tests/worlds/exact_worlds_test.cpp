@@ -37,6 +37,26 @@ TEST(ExactWorlds, FiveObjectsEqualBruteForce) {
   for (std::size_t k = 0; k < brute.size(); ++k) EXPECT_NEAR(exact.marginal[k], brute[k], 1e-12);
 }
 
+// Three to seven objects (up to 9,535,241 worlds) world by world, against
+// the last two objects summed as sets. The tolerance is relative rounding: both
+// add up to millions of positive terms in different orders.
+TEST(ExactWorlds, ThreeToSevenObjectsEqualTheWorldByWorldSum) {
+  for (int n = 3; n <= 7; ++n)
+    for (bool certain_last_pair : {false, true}) {
+      if (n == 7 && certain_last_pair) continue;  // 2 s each at 7
+      SupportMatrix m = test::randomSupportMatrix(n, 40 + n);
+      if (certain_last_pair) {  // the last two objects' pair factors are multiplied in apart
+        m(n - 2, n - 1) = 1.0;
+        m(n - 1, n - 2) = 0.0;
+      }
+      const std::vector<double> reference = test::worldByWorldMarginals(m);
+      const WorldSummary exact = exactWorlds(m);
+      EXPECT_EQ(exact.worlds, consistentWorldCount(n));
+      for (std::size_t k = 0; k < reference.size(); ++k)
+        EXPECT_NEAR(exact.marginal[k], reference[k], 1e-12) << "N " << n << " pair " << k;
+    }
+}
+
 // Two objects: all four worlds are consistent, so the marginals are the inputs.
 TEST(ExactWorlds, TwoObjectsKeepTheirProbabilities) {
   SupportMatrix m(2, 0.0);

@@ -69,7 +69,7 @@ TEST(ExpectedCost, TiesGoToTheHighestThenTheFirst) {
   EXPECT_EQ(leastExpectedCost({0.2, 0.2 + 1e-6}, {0.0, 5.0}), 0);
 }
 
-TEST(ExpectedCost, AutoIsExactUpToSevenThenSampled) {
+TEST(ExpectedCost, AutoIsExactUpToEightThenSampled) {
   EXPECT_EQ(decideRemoval(test::randomSupportMatrix(kAutoExactObjects, 1), {}).method, DecisionMethod::kExact);
   RemovalOptions options;
   options.sampling.samples = 200;

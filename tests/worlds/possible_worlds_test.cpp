@@ -44,11 +44,12 @@ TEST(PossibleWorlds, CountsOfTable52) {
 }
 
 // Beyond the table: OEIS A000798 (preorders, i.e. topologies, on N labelled points).
-TEST(PossibleWorlds, CountAtSevenIsTheNumberOfPreorders) {
+TEST(PossibleWorlds, CountsToEightAreTheNumbersOfPreorders) {
   EXPECT_EQ(consistentWorldCount(0), 1u);
   EXPECT_EQ(consistentWorldCount(1), 1u);
   EXPECT_EQ(consistentWorldCount(2), 4u);
   EXPECT_EQ(consistentWorldCount(7), 9535241u);
+  EXPECT_EQ(consistentWorldCount(8), 642779354u);
 }
 
 TEST(PossibleWorlds, EnumerationEqualsBruteForceFilter) {
