@@ -32,9 +32,9 @@ constexpr std::size_t kSubsets = std::size_t{1} << (kMaxExactObjects - 1);
 // sum over a set costs |C|/4 look-ups instead of a chain of one add per member.
 class SetSums {
  public:
-  struct Sums {
-    double a = 0.0, b = 0.0;  // of the weights of a and of b
-    std::uint64_t members = 0;
+  struct Sums {  // no member initialisers: the table is filled, not cleared, on every call
+    double a, b;  // of the weights of a and of b
+    std::uint64_t members;
   };
 
   SetSums(const std::array<double, kMaxInsertions>& wa, const std::array<double, kMaxInsertions>& wb, int size)
@@ -50,7 +50,7 @@ class SetSums {
   }
 
   Sums over(const InsertionSet& set) const {
-    Sums even, odd;  // two chains of adds, not one
+    Sums even{}, odd{};  // two chains of adds, not one
     for (int g = 0; g < groups_; g += 2) {
       const Sums& e = table_[g][group(set, g)];
       even.a += e.a;

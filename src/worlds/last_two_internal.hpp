@@ -30,8 +30,8 @@ namespace unpile::worlds_internal {
 inline constexpr int kInsertionWords = 3;
 inline constexpr int kMaxInsertions = 64 * kInsertionWords;
 
-struct InsertionSet {
-  std::array<std::uint64_t, kInsertionWords> words{};
+struct InsertionSet {  // no member initialiser, so that tables of them are filled, not cleared first
+  std::array<std::uint64_t, kInsertionWords> words;
 
   void add(int x) { words[x / 64] |= std::uint64_t{1} << (x % 64); }
   int count() const {
