@@ -130,10 +130,11 @@ class ExactSum {
       wa[x] = supporters_weight_[k][c.down(x)] * supported_weight_[k][c.up(x)];
       wb[x] = supporters_weight_[b][c.down(x)] * supported_weight_[b][c.up(x)];
     }
-    const double unrelated = last_supports_next_[false] * next_supports_last_[false];
-    const double a_supports_b = last_supports_next_[true] * next_supports_last_[false];
-    const double b_supports_a = last_supports_next_[false] * next_supports_last_[true];
-    const double mutual = last_supports_next_[true] * next_supports_last_[true];
+    // Eq. 5.19's factors of the pairs (a, b) and (b, a) under each relation of the two.
+    const double pair_none = last_supports_next_[false] * next_supports_last_[false];
+    const double pair_ab = last_supports_next_[true] * next_supports_last_[false];
+    const double pair_ba = last_supports_next_[false] * next_supports_last_[true];
+    const double pair_mutual = last_supports_next_[true] * next_supports_last_[true];
     const SetSums set_sums(wa, wb, c.size());
     const auto sums = [&](const InsertionSet& set) {
       const SetSums::Sums s = set_sums.over(set);
@@ -144,16 +145,16 @@ class ExactSum {
     for (int x = 0; x < c.size(); ++x) {
       const SetSums::Sums none = sums(c.unrelated(x)), ab = sums(c.aSupportsB(x)), ba = sums(c.bSupportsA(x));
       ++worlds_;  // b = x, supporting each other
-      const double completions = unrelated * none.b + a_supports_b * ab.b + b_supports_a * ba.b + mutual * wb[x];
+      const double completions = pair_none * none.b + pair_ab * ab.b + pair_ba * ba.b + pair_mutual * wb[x];
       const double a_mass = prefix * wa[x] * completions;
       supporters_mass_[k][c.down(x)] += a_mass;
       supported_mass_[k][c.up(x)] += a_mass;
       // b takes x: a takes a y of the same rows, read the other way round.
       const double b_mass = prefix * wb[x];
-      supporters_mass_[b][c.down(x)] += b_mass * (unrelated * none.a + b_supports_a * ab.a);
-      supported_mass_[b][c.up(x)] += b_mass * (unrelated * none.a + a_supports_b * ba.a);
-      supporters_mass_[b][c.down(x) | a_bit] += b_mass * (a_supports_b * ba.a + mutual * wa[x]);
-      supported_mass_[b][c.up(x) | a_bit] += b_mass * (b_supports_a * ab.a + mutual * wa[x]);
+      supporters_mass_[b][c.down(x)] += b_mass * (pair_none * none.a + pair_ba * ab.a);
+      supported_mass_[b][c.up(x)] += b_mass * (pair_none * none.a + pair_ab * ba.a);
+      supporters_mass_[b][c.down(x) | a_bit] += b_mass * (pair_ab * ba.a + pair_mutual * wa[x]);
+      supported_mass_[b][c.up(x) | a_bit] += b_mass * (pair_ba * ab.a + pair_mutual * wa[x]);
       total += wa[x] * completions;
     }
     return total;
