@@ -3,13 +3,14 @@
 #include "cloud_fields.hpp"
 
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <cctype>
 #include <charconv>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <limits>
-#include <sstream>
 #include <stdexcept>
 
 namespace unpile {
@@ -143,9 +144,14 @@ Cloud decodeCloud(const std::string& bytes, CloudFormat format) {
 Cloud readCloud(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error("point cloud: cannot open " + path);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return decodeCloud(s.str(), cloudFormatFromPath(path));
+  // Into one buffer of the file's size: through a growing ostringstream and its
+  // copy, a 300k-point cloud cost `decide` about 40 ms of copies and page faults.
+  std::string bytes;
+  std::error_code unknown_size;
+  if (const auto size = std::filesystem::file_size(path, unknown_size); !unknown_size) bytes.reserve(size);
+  std::array<char, 1 << 16> chunk;
+  while (in.read(chunk.data(), chunk.size()) || in.gcount() > 0) bytes.append(chunk.data(), in.gcount());
+  return decodeCloud(bytes, cloudFormatFromPath(path));
 }
 
 }  // namespace unpile
