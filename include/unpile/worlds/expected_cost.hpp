@@ -40,7 +40,7 @@ enum class DecisionMethod {
 };
 std::string toString(DecisionMethod method);  // "auto", "exact", "sampled", "drop-lowest"
 
-// Exact sums at 8 objects take about 0.6 s (642779354 worlds, docs/benchmarks.md), at 7 about 12 ms.
+// Exact sums at 8 objects take about 0.7 s (642779354 worlds, docs/benchmarks.md), at 7 about 12 ms.
 inline constexpr int kAutoExactObjects = kMaxExactObjects;
 
 struct RemovalOptions {
