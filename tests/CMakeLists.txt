@@ -76,6 +76,13 @@ set_tests_properties(package.installed_consumer package.subproject PROPERTIES TI
 add_test(NAME schema.pytest COMMAND /usr/bin/python3 -m pytest -q ${CMAKE_CURRENT_SOURCE_DIR}/schema)
 set_tests_properties(schema.pytest PROPERTIES ENVIRONMENT "UNPILE_BINARY=$<TARGET_FILE:unpile_cli>;PYTHONDONTWRITEBYTECODE=1" TIMEOUT 300)
 
+# generate --count, agree and oracle killed (SIGKILL, SIGINT) at seeded points and resumed:
+# the same bytes as an uninterrupted run, no temporary left (docs/hardening.md).
+add_test(NAME cli.kill_resume
+         COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/cli/kill_resume_test.py)
+set_tests_properties(cli.kill_resume PROPERTIES ENVIRONMENT "UNPILE_BINARY=$<TARGET_FILE:unpile_cli>;PYTHONDONTWRITEBYTECODE=1"
+                                                TIMEOUT 300)
+
 # The viewer's page in Debian's headless Chromium (playwright-core from web/node_modules):
 # it renders, colours by cost where objects are drawn, clicks and the plan slider work.
 # Its screenshots are left in the build folder (view-screenshots/).

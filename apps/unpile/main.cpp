@@ -1,5 +1,6 @@
 // unpile: which object can a robot take out of a pile without moving the others.
-// Exit status: 0 done, 2 bad input (one line on stderr), 1 any other failure.
+// Exit status: 0 done, 2 bad input (one line on stderr), 1 any other failure;
+// a long run (generate --count, oracle, agree) stopped by SIGINT or SIGTERM: 128 + the signal (130, 143).
 #include "command_suggestion.hpp"
 #include "commands.hpp"
 

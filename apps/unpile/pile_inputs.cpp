@@ -54,10 +54,12 @@ OracleResult oracleOf(const std::string& path, const SceneDocument& doc, const O
       throw InputError(cached.string(), "", "", e.what());
     }
   }
-  const OracleResult result = runOracle(doc.scene, oracle);
+  // Judged from the report as it is written, so that a run resumed with the
+  // reports of an earlier one answers the same bytes as one that simulated all.
+  const nlohmann::json report = oracleJson(doc.scene, runOracle(doc.scene, oracle), oracle);
   std::filesystem::create_directories(oracle_dir);
-  writeJson(oracleJson(doc.scene, result, oracle), cached.string());
-  return result;
+  writeJson(report, cached.string());
+  return oracleFromJson(doc.scene, report, oracle);
 }
 
 }  // namespace unpile::cli

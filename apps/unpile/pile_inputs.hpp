@@ -19,7 +19,8 @@ std::string generationKind(const SceneDocument& doc);
 std::vector<std::string> expandScenes(const std::vector<std::string>& inputs);
 
 // The oracle of a pile: read from `oracle_dir`/<pile>.oracle.json when it is
-// there, else simulated (and written there, when a folder is given).
+// there, else simulated (and written there, when a folder is given, and then
+// read back from what was written: reused or new, a report answers the same).
 OracleResult oracleOf(const std::string& path, const SceneDocument& doc, const OracleOptions& oracle,
                       const std::string& oracle_dir);
 

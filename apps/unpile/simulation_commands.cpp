@@ -5,6 +5,7 @@
 #include "option_checks.hpp"
 #include "pile_inputs.hpp"
 #include "progress_bar.hpp"
+#include "stop_signals.hpp"
 
 #include <unpile/core/error.hpp>
 #include <unpile/decision/decision.hpp>
@@ -198,7 +199,9 @@ Action addGenerate(CLI::App& app) {
       ->default_str("");  // 0 stands for "no dataset", not a count to show
   app.add_option("--seed-range", *seed_range, "dataset: the seeds A, ..., B-1 (A:B; instead of --seed/--count)");
   app.add_option("--out-dir", *out_dir, "dataset: folder for the piles and index.json");
-  app.add_flag("--resume", *resume, "dataset: keep piles already in the folder's index");
+  app.add_flag("--resume", *resume,
+               "dataset: keep the piles already in the folder's index, make only the others (after a run was "
+               "stopped or killed: the folder ends as after one uninterrupted run)");
   app.add_option("--threads", *threads, "dataset: piles generated in parallel (0: all cores)")->check(nonNegative());
   app.add_flag("--progress", *progress, "show a progress bar on stderr even when it is not a terminal");
 
@@ -285,8 +288,24 @@ Action addGenerate(CLI::App& app) {
       d.end_seed = o.seed + static_cast<std::uint64_t>(*count > 0 ? *count : 1);
     }
     ProgressBar bar(*progress, "generate", "piles");
-    d.progress = [&](int done, int total, const std::string& file) { bar.update(done, total, file); };
-    const nlohmann::json index = writeDataset(d);
+    int written = 0, wanted = 0;
+    d.progress = [&](int done, int total, const std::string& file) {
+      written = done;
+      wanted = total;
+      bar.update(done, total, file);
+    };
+    const StopOnSignals stop;
+    d.stop_requested = StopOnSignals::requested;
+    nlohmann::json index;
+    try {
+      index = writeDataset(d);
+    } catch (const Interrupted&) {
+      bar.finish();
+      std::cerr << "unpile generate: stopped by " << StopOnSignals::signalName() << " after " << written
+                << (wanted ? " of " + std::to_string(wanted) : "") << " piles, listed in " << *out_dir
+                << "/index.json; the same command with --resume makes the rest\n";
+      return StopOnSignals::exitStatus();
+    }
     bar.finish();
     int failed = 0, unsettled = 0;
     for (const nlohmann::json& e : index["piles"]) {
@@ -321,17 +340,27 @@ Action addOracle(CLI::App& app) {
     OracleOptions o = resolved(*flags);
     ProgressBar bar(flags->progress, "oracle", "simulations");
     o.progress = [&](int done, int total) { bar.update(done, total); };
-    if (*agree) {
-      const std::vector<PileAgreement> piles = {agreeOne(*scene, resolved(*analysis), o)};
+    const StopOnSignals stop;
+    o.stop_requested = StopOnSignals::requested;
+    removeStaleTemporaries(*out);
+    try {
+      if (*agree) {
+        const std::vector<PileAgreement> piles = {agreeOne(*scene, resolved(*analysis), o)};
+        bar.finish();
+        if (*format == "table") writeText(agreementTable(piles), *out);
+        else writeJson(agreementJson(piles), *out);
+        return 0;
+      }
+      const SceneDocument doc = loadScene(*scene);
+      const OracleResult result = runOracle(doc.scene, o);
       bar.finish();
-      if (*format == "table") writeText(agreementTable(piles), *out);
-      else writeJson(agreementJson(piles), *out);
-      return 0;
+      writeJson(oracleJson(doc.scene, result, o), *out);
+    } catch (const Interrupted&) {
+      bar.finish();
+      std::cerr << "unpile oracle: stopped by " << StopOnSignals::signalName()
+                << " before the report was written; run it again for the whole report\n";
+      return StopOnSignals::exitStatus();
     }
-    const SceneDocument doc = loadScene(*scene);
-    const OracleResult result = runOracle(doc.scene, o);
-    bar.finish();
-    writeJson(oracleJson(doc.scene, result, o), *out);
     return 0;
   };
 }
@@ -357,7 +386,8 @@ Action addAgree(CLI::App& app) {
       ->check(between(0, 10000));
   app.add_option("--oracle-dir", *oracle_dir,
                  "reuse the oracle reports in this folder (PILE.oracle.json, as `unpile oracle` writes them) and "
-                 "write there the ones that are missing: judging another analysis then simulates nothing");
+                 "write there the ones that are missing: judging another analysis then simulates nothing, and "
+                 "a run stopped or killed resumes where it was when started again");
   app.add_option("--max-listed", *listed, "table: disagreements listed per analysis")->check(nonNegative());
   addOracleOptions(app, *flags);
   addAnalysisOptions(app, *analysis, false);
@@ -378,7 +408,24 @@ Action addAgree(CLI::App& app) {
       ProgressBar bar(flags->progress, "agree", "piles");
       const long n = static_cast<long>(scenes.size());
       long removals = 0;  // judged in the piles done
+      const StopOnSignals stop;
+      o.stop_requested = StopOnSignals::requested;
+      if (!oracle_dir->empty() && std::filesystem::is_directory(*oracle_dir)) removeStaleTemporariesIn(*oracle_dir);
+      removeStaleTemporaries(*out);
+      // Stopped, the run keeps the oracle reports of the piles done (in --oracle-dir).
+      auto stopped = [&](long done) {
+        bar.finish();
+        std::cerr << "unpile agree: stopped by " << StopOnSignals::signalName() << " after " << done << " of " << n
+                  << " piles; "
+                  << (oracle_dir->empty() ? "nothing written (with --oracle-dir the oracle reports of the piles "
+                                            "done are kept and reused by the next run)"
+                                          : "their oracle reports are in " + *oracle_dir +
+                                                ": the same command again reuses them")
+                  << "\n";
+        return StopOnSignals::exitStatus();
+      };
       for (long k = 0; k < n; ++k) {
+        if (StopOnSignals::requested()) return stopped(k);
         const std::string name = std::filesystem::path(scenes[k]).filename().string();
         auto show = [&, k](long in_pile, double pile_fraction) {
           bar.update(k, n, std::to_string(removals + in_pile) + " removals, " + name, (k + pile_fraction) / n);
@@ -388,7 +435,11 @@ Action addAgree(CLI::App& app) {
         o.progress = [&show, runs = o.runs](int done, int total) {
           show(static_cast<long>(done) * (total / runs - 1) / total, static_cast<double>(done) / total);
         };
-        piles.push_back(agreeOne(scenes[k], resolved(*analysis), o, *oracle_dir, *verify));
+        try {
+          piles.push_back(agreeOne(scenes[k], resolved(*analysis), o, *oracle_dir, *verify));
+        } catch (const Interrupted&) {
+          return stopped(k);  // the pile in progress is dropped: its oracle report is not written
+        }
         removals += piles.back().local.removal.total();
       }
       bar.update(n, n, std::to_string(removals) + " removals");

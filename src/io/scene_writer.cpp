@@ -2,6 +2,8 @@
 #include <unpile/io/scene_io.hpp>
 #include <unpile/scene/container.hpp>
 
+#include <cerrno>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -133,6 +135,33 @@ fs::path throughLinks(fs::path path) {
   throw std::runtime_error("cannot write " + path.string() + ": too many levels of symbolic links");
 }
 
+// writeText's temporary beside `target`: NAME.tmpPID, so that writers in two
+// processes never share one and a leftover names the process that left it.
+const std::string kTemporaryMark = ".tmp";
+
+fs::path temporaryOf(const fs::path& target) {
+  return target.string() + kTemporaryMark + std::to_string(::getpid());
+}
+
+bool running(pid_t pid) { return ::kill(pid, 0) == 0 || errno == EPERM; }
+
+// Removes the temporaries in `folder` of dead processes: of the file named
+// `of_file`, or of any file when it is empty.
+void removeStale(const fs::path& folder, const std::string& of_file) {
+  std::error_code error;
+  for (fs::directory_iterator it(folder, error), end; !error && it != end; it.increment(error)) {
+    const std::string name = it->path().filename().string();
+    const size_t mark = name.rfind(kTemporaryMark);
+    if (mark == std::string::npos || mark == 0) continue;
+    if (!of_file.empty() && (mark != of_file.size() || name.compare(0, mark, of_file) != 0)) continue;
+    const std::string digits = name.substr(mark + kTemporaryMark.size());
+    if (digits.empty() || digits.size() > 9 || digits.find_first_not_of("0123456789") != std::string::npos) continue;
+    const pid_t pid = static_cast<pid_t>(std::stol(digits));
+    std::error_code ignored;
+    if (pid > 0 && !running(pid) && it->is_regular_file(ignored)) fs::remove(it->path(), ignored);
+  }
+}
+
 void writeOrFail(const fs::path& file, const std::string& text, const std::string& path) {
   std::ofstream out(file, std::ios::binary | std::ios::trunc);
   if (!out || !(out << text) || !out.flush()) throw std::runtime_error("cannot write " + path);
@@ -168,7 +197,7 @@ void writeText(const std::string& text, const std::string& path) {
     writeOrFail(target, text, path);
     return;
   }
-  const fs::path temp = target.string() + ".tmp" + std::to_string(::getpid());
+  const fs::path temp = temporaryOf(target);
   try {
     writeOrFail(temp, text, path);
     fs::rename(temp, target);
@@ -177,5 +206,13 @@ void writeText(const std::string& text, const std::string& path) {
     throw;
   }
 }
+
+void removeStaleTemporaries(const std::string& path) {
+  if (path.empty() || path == "-") return;
+  const fs::path target = throughLinks(path);
+  removeStale(target.has_parent_path() ? target.parent_path() : fs::path("."), target.filename().string());
+}
+
+void removeStaleTemporariesIn(const std::string& folder) { removeStale(folder, ""); }
 
 }  // namespace unpile

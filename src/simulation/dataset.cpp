@@ -1,11 +1,13 @@
 #include <unpile/simulation/dataset.hpp>
 
+#include <unpile/core/error.hpp>
 #include <unpile/core/random.hpp>
 #include <unpile/io/scene_io.hpp>
 
 #include "core/parallel.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <map>
@@ -62,6 +64,8 @@ std::string datasetFileName(PileKind kind, std::uint64_t seed) {
 
 namespace {
 
+constexpr std::chrono::seconds kIndexInterval{1};
+
 nlohmann::json indexParameters(const DatasetOptions& o) {
   nlohmann::json p = generationParameters(o.pile);
   p.erase("kind");
@@ -79,6 +83,19 @@ int kindOrder(const std::string& kind) {
   return 4;
 }
 
+// The index of the piles in `entries`: kinds in their order, then by seed.
+nlohmann::json indexOf(const nlohmann::json& parameters,
+                       const std::map<std::pair<std::string, std::uint64_t>, nlohmann::json>& entries) {
+  std::vector<nlohmann::json> sorted;
+  for (const auto& [key, e] : entries) sorted.push_back(e);
+  std::stable_sort(sorted.begin(), sorted.end(), [](const nlohmann::json& a, const nlohmann::json& b) {
+    const int ka = kindOrder(a["kind"].get<std::string>()), kb = kindOrder(b["kind"].get<std::string>());
+    if (ka != kb) return ka < kb;
+    return a["seed"].get<std::uint64_t>() < b["seed"].get<std::uint64_t>();
+  });
+  return {{"parameters", parameters}, {"piles", sorted}};
+}
+
 }  // namespace
 
 nlohmann::json writeDataset(const DatasetOptions& o) {
@@ -88,6 +105,7 @@ nlohmann::json writeDataset(const DatasetOptions& o) {
   validate(o.pile);
   namespace fs = std::filesystem;
   fs::create_directories(o.out_dir);
+  removeStaleTemporariesIn(o.out_dir);  // of a run killed while writing
   const fs::path index_path = fs::path(o.out_dir) / "index.json";
   const nlohmann::json parameters = indexParameters(o);
 
@@ -120,20 +138,26 @@ nlohmann::json writeDataset(const DatasetOptions& o) {
       jobs.push_back({kind, seed});
     }
 
-  std::vector<nlohmann::json> results(jobs.size());
-  std::mutex mutex;
+  auto stopRequested = [&] { return o.stop_requested && o.stop_requested(); };
+  std::mutex mutex;  // guards entries, done, the index file and the progress
   int done = 0;
+  auto last_index = std::chrono::steady_clock::now();
   parallelFor(static_cast<int>(jobs.size()), o.threads, [&](int k) {
+    if (stopRequested()) return;
     GenerateOptions g = o.pile;
     g.kind = jobs[k].kind;
     g.seed = jobs[k].seed;
     g.objects = o.sizes.objectsFor(jobs[k].seed);
-    g.progress = nullptr;
+    g.progress = [&](int, int, double) {
+      if (stopRequested()) throw Interrupted();
+    };
     const std::string file = datasetFileName(g.kind, g.seed);
     nlohmann::json entry = {{"kind", toString(g.kind)}, {"seed", g.seed}, {"objects", g.objects}};
     std::optional<GeneratedPile> pile;
     try {
       pile = generatePile(g);
+    } catch (const Interrupted&) {
+      return;  // the pile in progress is dropped: a resumed run makes it again
     } catch (const std::runtime_error& e) {  // a physical outcome (the pile does not fit): a value
       entry["file"] = nullptr;
       entry["error"] = e.what();
@@ -146,23 +170,22 @@ nlohmann::json writeDataset(const DatasetOptions& o) {
       entry["max_penetration"] = pile->stats.max_penetration;
       entry["lost"] = pile->stats.lost.size();
     }
-    results[k] = entry;
     std::lock_guard<std::mutex> lock(mutex);
+    entries[{toString(g.kind), g.seed}] = entry;
     ++done;
+    // The index lists only piles already written, so a run killed at any moment
+    // leaves a valid one; rewritten at most once a second, not after every pile.
+    const auto now = std::chrono::steady_clock::now();
+    if (now - last_index >= kIndexInterval) {
+      writeJson(indexOf(parameters, entries), index_path.string());
+      last_index = now;
+    }
     if (o.progress) o.progress(done, static_cast<int>(jobs.size()), file);
   });
 
-  for (const nlohmann::json& e : results)
-    if (!e.is_null()) entries[{e["kind"].get<std::string>(), e["seed"].get<std::uint64_t>()}] = e;
-  std::vector<nlohmann::json> sorted;
-  for (auto& [key, e] : entries) sorted.push_back(e);
-  std::stable_sort(sorted.begin(), sorted.end(), [](const nlohmann::json& a, const nlohmann::json& b) {
-    const int ka = kindOrder(a["kind"].get<std::string>()), kb = kindOrder(b["kind"].get<std::string>());
-    if (ka != kb) return ka < kb;
-    return a["seed"].get<std::uint64_t>() < b["seed"].get<std::uint64_t>();
-  });
-  nlohmann::json index = {{"parameters", parameters}, {"piles", sorted}};
+  const nlohmann::json index = indexOf(parameters, entries);
   writeJson(index, index_path.string());
+  if (done < static_cast<int>(jobs.size())) throw Interrupted();
   return index;
 }
 

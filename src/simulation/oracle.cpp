@@ -1,5 +1,6 @@
 #include <unpile/simulation/oracle.hpp>
 
+#include <unpile/core/error.hpp>
 #include <unpile/core/random.hpp>
 
 #include "core/parallel.hpp"
@@ -57,6 +58,7 @@ class Runner {
     record(world, t, removed);
     RestMonitor monitor(o_.rest);
     for (long s = 1; s <= samples_; ++s) {
+      if (o_.stop_requested && o_.stop_requested()) throw Interrupted();
       for (long k = 0; k < sample_steps_; ++k) {
         world.step();
         monitor.update(world);

@@ -2,6 +2,9 @@
 // Bad user input is reported by throwing InputError; the CLI catches it once,
 // prints what() as one line and exits with status 2. Physical outcomes (a pile
 // that cannot be at rest, a search that finds no solution) are values, never errors.
+// A long run stopped on request (SIGINT) throws Interrupted: neither a fault nor
+// an outcome, so it derives from neither runtime_error nor InputError.
+#include <exception>
 #include <stdexcept>
 #include <string>
 
@@ -22,6 +25,11 @@ class InputError : public std::runtime_error {
     if (!field.empty()) s += ": field '" + field + "'";
     return s + ": " + problem;
   }
+};
+
+class Interrupted : public std::exception {
+ public:
+  const char* what() const noexcept override { return "interrupted"; }
 };
 
 }  // namespace unpile

@@ -9,6 +9,12 @@
 // range (`--seed-range A:B`) is the same as one made in one run. An existing
 // index.json in the folder is merged: entries of other seeds and kinds are
 // kept, so the parts of a split run can share one folder (one after another).
+//
+// Killed at any moment, a run leaves only whole files (each is written to a
+// temporary that is then renamed) and a valid index of whole piles (rewritten
+// while the run goes on); with `resume` a second run makes only the piles the
+// index lacks, and the folder ends byte for byte as after one uninterrupted run.
+// A run's first act is to remove the temporaries that a killed run left.
 #include <unpile/simulation/generate.hpp>
 
 #include <nlohmann/json.hpp>
@@ -40,6 +46,10 @@ struct DatasetOptions {
   int threads = 1;               // piles generated in parallel (0: all hardware threads)
   // After each pile, serialised: piles done, total, the file just written.
   std::function<void(int done, int total, const std::string& file)> progress;
+  // Asked before each pile and during its simulation, from any thread: once it
+  // answers true, the piles in progress are dropped, no new one is started, the
+  // index of the piles written so far is written and Interrupted is thrown.
+  std::function<bool()> stop_requested;
 };
 
 // The file name of a pile in a dataset folder.

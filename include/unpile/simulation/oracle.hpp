@@ -51,6 +51,9 @@ struct OracleOptions {
   // Called after each finished simulation (the control's included), counted over
   // all `runs`, from any thread, serialised.
   std::function<void(int done, int total)> progress;
+  // Asked at every sampled instant of every run, from any thread: when it answers
+  // true, runOracle throws Interrupted (core/error.hpp) and returns nothing.
+  std::function<bool()> stop_requested;
 };
 
 struct RemovalOutcome {
