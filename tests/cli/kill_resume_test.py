@@ -12,6 +12,7 @@ import json
 import os
 import random
 import re
+import shutil
 import signal
 import subprocess
 import sys
@@ -21,12 +22,14 @@ from pathlib import Path
 import pytest
 
 BINARY = os.environ.get("UNPILE_BINARY", str(Path(__file__).resolve().parents[2] / "build" / "bin" / "unpile"))
-# Small piles on a floor, short oracle runs: a dataset takes seconds, not minutes.
-PILES = ("--count", 4, "--objects", 4, "--container", "floor", "--seed", 11, "--threads", 2)
-ORACLE = ("--duration", 0.6, "--threads", 2)
+# Small piles on a floor, short oracle runs: each uninterrupted run takes seconds.
+PILES = ("--count", 6, "--objects", 14, "--container", "floor", "--seed", 11, "--threads", 2)
+ORACLE = ("--duration", 0.8, "--threads", 2)
+ONE_PILE = ("--runs", 3)  # the oracle of one pile: a majority of three runs, long enough to be stopped in
 TEMPORARY = re.compile(r"\.tmp\d+$")
-# (signal, seed of the kill time): two SIGINTs and three SIGKILLs per command.
-KILLS = [(signal.SIGINT, 1), (signal.SIGINT, 2), (signal.SIGKILL, 3), (signal.SIGKILL, 4), (signal.SIGKILL, 5)]
+# (signal, seed of the kill time): two SIGINTs and three SIGKILLs per command, at
+# 18 %, 67 % and 24 %, 47 %, 58 % of the uninterrupted run's time.
+KILLS = [(signal.SIGINT, 1), (signal.SIGINT, 2), (signal.SIGKILL, 3), (signal.SIGKILL, 5), (signal.SIGKILL, 6)]
 
 
 def command(*args):
@@ -98,9 +101,11 @@ def reference(tmp_path_factory):
     """The uninterrupted runs: a dataset, agree on it with its oracle reports, one pile's oracle."""
     top = tmp_path_factory.mktemp("reference")
     generate_time = timed("generate", *PILES, "--out-dir", "data", cwd=top)
-    agree_time = timed("agree", "data/index.json", "--oracle-dir", "oracles", "--out", "agree.json", *ORACLE, cwd=top)
+    # agree's report names each pile as given: every agree run is given the same index path.
+    agree_time = timed("agree", top / "data" / "index.json", "--oracle-dir", "oracles", "--out", "agree.json",
+                       *ORACLE, cwd=top)
     pile = json.loads((top / "data" / "index.json").read_text())["piles"][0]["file"]
-    oracle_time = timed("oracle", f"data/{pile}", "--out", "oracle.json", *ORACLE, cwd=top)
+    oracle_time = timed("oracle", f"data/{pile}", "--out", "oracle.json", *ORACLE, *ONE_PILE, cwd=top)
     return {"dir": top, "data": files(top / "data"), "oracles": files(top / "oracles"),
             "agree": (top / "agree.json").read_bytes(), "oracle": (top / "oracle.json").read_bytes(),
             "pile": top / "data" / pile, "generate_time": generate_time, "agree_time": agree_time,
@@ -146,7 +151,7 @@ def test_oracle_killed_and_run_again(reference, tmp_path):
     for sig, seed in KILLS:
         work = tmp_path / f"{sig.name}-{seed}"
         work.mkdir()
-        args = ("oracle", reference["pile"], "--out", "oracle.json", *ORACLE)
+        args = ("oracle", reference["pile"], "--out", "oracle.json", *ORACLE, *ONE_PILE)
         rc, stderr = killed(args, work, sig, seed, reference["oracle_time"])
         stopped[sig] += check_stopped(rc, stderr, sig, work)
         if rc != 0:
@@ -163,9 +168,10 @@ def dead_pid():
 
 
 def test_temporaries_of_a_killed_writer_are_removed_those_of_a_running_one_kept(reference, tmp_path):
-    # A SIGKILL rarely lands within a write: the leftovers it would make are made by hand.
+    # A SIGKILL rarely lands within a write: the leftovers it would make are made by hand,
+    # beside whole outputs of an earlier run (so that nothing is simulated again).
     out = tmp_path / "data"
-    out.mkdir()
+    shutil.copytree(reference["dir"] / "data", out)
     stale = [out / f"index.json.tmp{dead_pid()}", out / f"box-000011.json.tmp{dead_pid()}"]
     alive = out / f"box-000012.json.tmp{os.getpid()}"  # this test's own process is running
     for f in [*stale, alive]:
@@ -177,13 +183,13 @@ def test_temporaries_of_a_killed_writer_are_removed_those_of_a_running_one_kept(
     assert files(out) == reference["data"]
 
     work = tmp_path / "agree"
-    (work / "oracles").mkdir(parents=True)
+    shutil.copytree(reference["dir"] / "oracles", work / "oracles")
     stale = [work / "oracles" / f"box-000011.oracle.json.tmp{dead_pid()}", work / f"agree.json.tmp{dead_pid()}"]
     kept = work / f"notes.txt.tmp{dead_pid()}"  # beside --out but not its temporary: not agree's to remove
     for f in [*stale, kept]:
         f.write_text("half")
-    run("agree", out / "index.json", "--oracle-dir", "oracles", "--out", "agree.json", *ORACLE, cwd=work)
+    run("agree", reference["dir"] / "data" / "index.json", "--oracle-dir", "oracles", "--out", "agree.json", *ORACLE,
+        cwd=work)
     assert not any(f.exists() for f in stale)
     assert kept.exists()
     assert (work / "agree.json").read_bytes() == reference["agree"]
-

@@ -12,6 +12,7 @@
 #include <set>
 #include <sstream>
 #include <sys/stat.h>
+#include <sys/wait.h>
 #include <thread>
 #include <unistd.h>
 
@@ -578,6 +579,40 @@ TEST(SceneWriter, RefusesAFolderAndLeavesNothingBehind) {
   for (const auto& entry : fs::directory_iterator(dir)) names.push_back(entry.path().filename().string());
   EXPECT_EQ(names, std::vector<std::string>{"taken"});
   EXPECT_TRUE(fs::is_empty(dir / "taken"));
+  fs::remove_all(dir);
+}
+
+// The pid of a process that has ended (forked and reaped here).
+pid_t endedProcess() {
+  const pid_t child = ::fork();
+  if (child == 0) ::_exit(0);
+  ::waitpid(child, nullptr, 0);
+  return child;
+}
+
+// What a killed writer left (NAME.tmpPID of an ended process) is removed; the
+// temporaries of a running process, and other files, are kept.
+TEST(SceneWriter, RemovesOnlyTheTemporariesOfEndedWriters) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("unpile_io_stale_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const std::string dead = std::to_string(endedProcess()), alive = std::to_string(::getpid());
+  const std::vector<std::string> stale = {"a.json.tmp" + dead, "b.json.tmp" + dead};
+  const std::vector<std::string> kept = {"a.json", "a.json.tmp" + alive, "c.json.tmpx", ".tmp" + dead, "d.tmp"};
+  for (const std::string& name : stale) writeText("half", (dir / name).string());
+  for (const std::string& name : kept) writeText("kept", (dir / name).string());
+  auto names = [&] {
+    std::set<std::string> found;
+    for (const auto& entry : fs::directory_iterator(dir)) found.insert(entry.path().filename().string());
+    return found;
+  };
+  removeStaleTemporaries((dir / "a.json").string());  // of a.json only
+  std::set<std::string> expected(kept.begin(), kept.end());
+  expected.insert(stale[1]);
+  EXPECT_EQ(names(), expected);
+  removeStaleTemporariesIn(dir.string());  // of every file
+  expected.erase(stale[1]);
+  EXPECT_EQ(names(), expected);
   fs::remove_all(dir);
 }
 

@@ -2,6 +2,8 @@
 // single `generate` runs, and seed ranges that split a run without changing it.
 #include <unpile/simulation/dataset.hpp>
 
+#include <unpile/core/error.hpp>
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -117,6 +119,39 @@ TEST(Dataset, ResumeKeepsWhatIsThere) {
   EXPECT_EQ(index["piles"].size(), 3u);
   EXPECT_EQ(fs::last_write_time(dir / "box-000010.json"), before);
   fs::remove_all(dir);
+}
+
+// Stopped after some piles (or within one), a run leaves an index of the piles
+// written, all whole; resumed, the folder is byte for byte the uninterrupted run's.
+TEST(Dataset, StoppedRunKeepsWhatIsDoneAndResumesToTheSameBytes) {
+  const fs::path whole = freshDir("unstopped");
+  DatasetOptions d = tiny(whole);
+  d.threads = 1;  // one pile after another: the stop lands at the same place every time
+  writeDataset(d);
+  for (int stop_at : {1, 40}) {  // before the second pile; within a pile's simulation
+    const fs::path dir = freshDir("stopped" + std::to_string(stop_at));
+    DatasetOptions stopped = tiny(dir);
+    stopped.threads = 1;
+    int asked = 0, written = 0;
+    stopped.progress = [&](int done, int, const std::string&) { written = done; };
+    stopped.stop_requested = [&] { return stop_at == 1 ? written >= 1 : ++asked >= stop_at; };
+    EXPECT_THROW(writeDataset(stopped), Interrupted);
+    const nlohmann::json index = nlohmann::json::parse(slurp(dir / "index.json"));
+    EXPECT_EQ(static_cast<int>(index["piles"].size()), written);
+    EXPECT_LT(written, 4);
+    size_t piles = 0;
+    for (const auto& entry : fs::directory_iterator(dir)) piles += entry.path().filename() != "index.json";
+    EXPECT_EQ(piles, index["piles"].size());  // the pile in progress is dropped, not half written
+    for (const nlohmann::json& e : index["piles"])
+      EXPECT_EQ(slurp(dir / e["file"].get<std::string>()), slurp(whole / e["file"].get<std::string>()));
+    DatasetOptions resumed = tiny(dir);
+    resumed.resume = true;
+    writeDataset(resumed);
+    for (const auto& entry : fs::directory_iterator(whole))
+      EXPECT_EQ(slurp(dir / entry.path().filename()), slurp(entry.path())) << entry.path().filename();
+    fs::remove_all(dir);
+  }
+  fs::remove_all(whole);
 }
 
 }  // namespace
