@@ -204,6 +204,9 @@ Action addGenerate(CLI::App& app) {
                "stopped or killed: the folder ends as after one uninterrupted run)");
   app.add_option("--threads", *threads, "dataset: piles generated in parallel (0: all cores)")->check(nonNegative());
   app.add_flag("--progress", *progress, "show a progress bar on stderr even when it is not a terminal");
+  app.footer("A dataset run stopped by SIGINT or SIGTERM drops the piles in progress, keeps those written (listed "
+             "in index.json) and exits 130 (143); killed in any way, it leaves whole files only. The same command "
+             "with --resume makes the rest: the folder ends byte for byte as after one uninterrupted run.");
 
   return [=] {
     GenerateOptions o = *opts;
@@ -336,6 +339,8 @@ Action addOracle(CLI::App& app) {
       ->needs(agree_flag);  // the oracle report itself is JSON only: a format without --agree is a mistake
   addOracleOptions(app, *flags);
   addAnalysisOptions(app, *analysis, false);
+  app.footer("Stopped by SIGINT or SIGTERM, it writes nothing and exits 130 (143): run it again (many piles resume "
+             "pile by pile with `unpile agree --oracle-dir`).");
   return [=] {
     OracleOptions o = resolved(*flags);
     ProgressBar bar(flags->progress, "oracle", "simulations");
@@ -391,6 +396,9 @@ Action addAgree(CLI::App& app) {
   app.add_option("--max-listed", *listed, "table: disagreements listed per analysis")->check(nonNegative());
   addOracleOptions(app, *flags);
   addAnalysisOptions(app, *analysis, false);
+  app.footer("Stopped by SIGINT or SIGTERM, it drops the pile in progress, writes no report and exits 130 (143); "
+             "with --oracle-dir the oracle reports of the piles done are kept, and the same command again reuses "
+             "them and writes the report one uninterrupted run would.");
   return [=] {
     std::vector<PileAgreement> piles;
     if (*merge) {

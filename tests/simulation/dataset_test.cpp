@@ -128,17 +128,24 @@ TEST(Dataset, StoppedRunKeepsWhatIsDoneAndResumesToTheSameBytes) {
   DatasetOptions d = tiny(whole);
   d.threads = 1;  // one pile after another: the stop lands at the same place every time
   writeDataset(d);
-  for (int stop_at : {1, 40}) {  // before the second pile; within a pile's simulation
-    const fs::path dir = freshDir("stopped" + std::to_string(stop_at));
+  // Stopped once the first pile is written (so the second is not started), or at
+  // the 40th question (within a pile's simulation: the pile in progress is dropped).
+  for (const bool within_a_pile : {false, true}) {
+    const fs::path dir = freshDir(within_a_pile ? "stopped_within" : "stopped_between");
     DatasetOptions stopped = tiny(dir);
     stopped.threads = 1;
-    int asked = 0, written = 0;
-    stopped.progress = [&](int done, int, const std::string&) { written = done; };
-    stopped.stop_requested = [&] { return stop_at == 1 ? written >= 1 : ++asked >= stop_at; };
+    int asked = 0, written = 0, asked_when_written = 0;
+    stopped.progress = [&](int done, int, const std::string&) {
+      written = done;
+      asked_when_written = asked;
+    };
+    stopped.stop_requested = [&] { return within_a_pile ? ++asked >= 40 : written >= 1; };
     EXPECT_THROW(writeDataset(stopped), Interrupted);
     const nlohmann::json index = nlohmann::json::parse(slurp(dir / "index.json"));
     EXPECT_EQ(static_cast<int>(index["piles"].size()), written);
     EXPECT_LT(written, 4);
+    // The pile in progress had been asked before (its first question comes before it starts).
+    if (within_a_pile) EXPECT_LT(asked_when_written, 39);
     size_t piles = 0;
     for (const auto& entry : fs::directory_iterator(dir)) piles += entry.path().filename() != "index.json";
     EXPECT_EQ(piles, index["piles"].size());  // the pile in progress is dropped, not half written
