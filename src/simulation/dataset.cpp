@@ -64,7 +64,10 @@ std::string datasetFileName(PileKind kind, std::uint64_t seed) {
 
 namespace {
 
+// The index is rewritten while a run goes on, at most once a second and taking
+// at most a tenth of the time (a big index takes long to write).
 constexpr std::chrono::seconds kIndexInterval{1};
+constexpr int kIndexTimeShare = 10;
 
 nlohmann::json indexParameters(const DatasetOptions& o) {
   nlohmann::json p = generationParameters(o.pile);
@@ -141,7 +144,7 @@ nlohmann::json writeDataset(const DatasetOptions& o) {
   auto stopRequested = [&] { return o.stop_requested && o.stop_requested(); };
   std::mutex mutex;  // guards entries, done, the index file and the progress
   int done = 0;
-  auto last_index = std::chrono::steady_clock::now();
+  auto next_index = std::chrono::steady_clock::now() + kIndexInterval;
   parallelFor(static_cast<int>(jobs.size()), o.threads, [&](int k) {
     if (stopRequested()) return;
     GenerateOptions g = o.pile;
@@ -174,11 +177,11 @@ nlohmann::json writeDataset(const DatasetOptions& o) {
     entries[{toString(g.kind), g.seed}] = entry;
     ++done;
     // The index lists only piles already written, so a run killed at any moment
-    // leaves a valid one; rewritten at most once a second, not after every pile.
-    const auto now = std::chrono::steady_clock::now();
-    if (now - last_index >= kIndexInterval) {
+    // leaves a valid one.
+    if (const auto start = std::chrono::steady_clock::now(); start >= next_index) {
       writeJson(indexOf(parameters, entries), index_path.string());
-      last_index = now;
+      const auto end = std::chrono::steady_clock::now();
+      next_index = end + std::max<std::chrono::steady_clock::duration>(kIndexInterval, kIndexTimeShare * (end - start));
     }
     if (o.progress) o.progress(done, static_cast<int>(jobs.size()), file);
   });
