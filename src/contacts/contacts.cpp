@@ -39,6 +39,27 @@ Vec2List feature(const ConvexPolyhedron& hull, const Isometry3& X_W, const Vec3&
 
 int dimension(const Vec2List& set) { return std::min<int>(static_cast<int>(set.size()) - 1, 2); }
 
+// A fixed order of the two posed hulls (world vertices, lexicographically). At
+// an exact touch several separating axes tie and SAT keeps the first, which
+// depends on the order it is asked in; asking always in this order makes the
+// contact the same either way (docs/hardening.md).
+bool comesFirst(const ConvexPolyhedron& A, const Isometry3& X_WA, const ConvexPolyhedron& B, const Isometry3& X_WB) {
+  auto lexicographicLess = [](const Vec3& u, const Vec3& v) {
+    return std::lexicographical_compare(u.data(), u.data() + 3, v.data(), v.data() + 3);
+  };
+  const Vec3List& a = A.vertices();
+  const Vec3List& b = B.vertices();
+  for (std::size_t k = 0; k < std::min(a.size(), b.size()); ++k) {
+    const Vec3 u = X_WA * a[k], v = X_WB * b[k];
+    if (lexicographicLess(u, v)) return true;
+    if (lexicographicLess(v, u)) return false;
+  }
+  return a.size() <= b.size();
+}
+
+std::optional<Contact> orderedContact(const ConvexPolyhedron& A, const Isometry3& X_WA, const ConvexPolyhedron& B,
+                                      const Isometry3& X_WB, const ContactOptions& options);
+
 }  // namespace
 
 std::string toString(ContactType type) {
@@ -52,6 +73,16 @@ std::string toString(ContactType type) {
 }
 
 std::optional<Contact> contactBetween(const ConvexPolyhedron& A, const Isometry3& X_WA, const ConvexPolyhedron& B,
+                                      const Isometry3& X_WB, const ContactOptions& options) {
+  if (comesFirst(A, X_WA, B, X_WB)) return orderedContact(A, X_WA, B, X_WB, options);
+  std::optional<Contact> c = orderedContact(B, X_WB, A, X_WA, options);
+  if (c) c->normal = -c->normal;
+  return c;
+}
+
+namespace {
+
+std::optional<Contact> orderedContact(const ConvexPolyhedron& A, const Isometry3& X_WA, const ConvexPolyhedron& B,
                                       const Isometry3& X_WB, const ContactOptions& options) {
   const Penetration p = penetration(A, X_WA, B, X_WB, SatMode::kAllAxes);
   if (-p.depth > options.tolerance) return std::nullopt;  // apart by more than the tolerance
@@ -82,6 +113,8 @@ std::optional<Contact> contactBetween(const ConvexPolyhedron& A, const Isometry3
   for (const Vec2& q : region) c.points.push_back(offset * n + q.x() * t1 + q.y() * t2);
   return c;
 }
+
+}  // namespace
 
 std::vector<Contact> findContacts(const Scene& scene, const ContactOptions& options) {
   std::vector<Aabb> boxes;

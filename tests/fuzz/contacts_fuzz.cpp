@@ -1,7 +1,6 @@
 // Fuzz harness: contact extraction (thesis §5.2.1) between two posed hulls. A
 // contact has a unit normal, finite points and a gap within the tolerance;
-// contactBetween(A, B) and (B, A) agree on whether the two touch and on the gap,
-// except at an exact touch (see below).
+// contactBetween(A, B) and (B, A) give the same contact.
 #include <unpile/contacts/contacts.hpp>
 
 #include "fuzz_shapes.hpp"
@@ -22,16 +21,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     FUZZ_CHECK(!c->points.empty());
     for (const Vec3& p : c->points) FUZZ_CHECK(p.allFinite());
   }
-  // Away from the edges of the tolerance band the answer does not depend on the
-  // order. Not at an exact touch (gap 0): there several separating axes tie and
-  // the one SAT keeps depends on the order, and with it the contact found
-  // (docs/hardening.md, open findings; tests/fuzz/open/).
-  const double margin = 1e-9 * scale;
+  // The same contact in either order, the normal reversed: exactly, also at an
+  // exact touch where several separating axes tie (the input that showed the
+  // order dependence is corpus/contacts/exact_touch_asymmetry).
+  FUZZ_CHECK(ab.has_value() == ba.has_value());
   if (ab && ba) {
-    FUZZ_CHECK(std::abs(ab->gap - ba->gap) <= margin);
-  } else if (ab || ba) {
-    const double gap = ab ? ab->gap : ba->gap;
-    FUZZ_CHECK(std::abs(gap - options.tolerance) <= margin || std::abs(gap) <= margin);
+    FUZZ_CHECK(ab->type == ba->type && ab->gap == ba->gap && ab->normal == -ba->normal && ab->points == ba->points);
   }
   return 0;
 }

@@ -38,7 +38,8 @@ struct Contact {
 std::vector<Contact> findContacts(const Scene& scene, const ContactOptions& options = {});
 
 // The contact between two posed convex hulls, if they touch within tolerance;
-// `a`/`b` and their ids are left unset for the caller to fill.
+// `a`/`b` and their ids are left unset for the caller to fill. Symmetric:
+// (B, A) gives the same contact with the normal reversed.
 std::optional<Contact> contactBetween(const ConvexPolyhedron& A, const Isometry3& X_WA, const ConvexPolyhedron& B,
                                       const Isometry3& X_WB, const ContactOptions& options = {});
 
