@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 #include <numbers>
 
@@ -17,19 +19,102 @@ const std::array<std::string, kPairFeatureCount>& pairFeatureNames() {
   return names;
 }
 
-double dbaf(const Vec3& cp, const Vec3List& cloud_W, double sigma) {
-  if (cloud_W.empty()) return 0.0;
-  const double inv_two_var = 1.0 / (2.0 * sigma * sigma);
-  // Beyond 10 sigma a term is below e^-50 of the nearest: skipping it changes no digit that matters.
-  const double cutoff2 = 100.0 * sigma * sigma;
-  double sum = 0.0;
-  for (const Vec3& p : cloud_W) {
-    const double r2 = (cp - p).squaredNorm();
-    if (r2 < cutoff2) sum += std::exp(-r2 * inv_two_var);
-  }
-  const double norm = std::pow(2.0 * std::numbers::pi * sigma * sigma, 1.5);
-  return sum / (norm * static_cast<double>(cloud_W.size()));
+namespace {
+
+// Terms farther than kCutoffSigmas sigma are left out: each is below e^-18 (1.5e-8) of
+// the density's peak, so f(cp) loses less than 1.5e-8 of the peak 1/(2 pi sigma^2)^(3/2)
+// whatever the cloud (f is a mean over the cloud's points).
+constexpr double kCutoffSigmas = 6.0;
+constexpr double kMaxExponent = 0.5 * kCutoffSigmas * kCutoffSigmas;
+// Slabs along x of this many sigma (fewer when the cloud is very wide): an interest point
+// visits only the slabs within the cut-off of it.
+constexpr double kSlabSigmas = 1.0;
+constexpr int kMaxSlabs = 4096;
+// Padding: a point this far from any interest point adds exactly 0.
+constexpr double kFarAway = 1e30;
+
+// Four lanes of GCC/Clang vector extensions: plain IEEE operations lane by lane, so the
+// bits do not depend on how the target splits them (SSE2, AVX) or on the clone chosen.
+using Lanes = double __attribute__((vector_size(32)));
+using LaneBits = std::int64_t __attribute__((vector_size(32)));
+
+// e^-x lane by lane for 0 <= x <= kMaxExponent, relative error below 2e-15: x = n ln 2 - r
+// with |r| <= ln 2 / 2, e^r by its Taylor series to r^13, 2^-n put into the exponent bits.
+// In place: Lanes passed by value would cross the ABI that -Wpsabi warns about.
+inline void expMinus(Lanes& x) {
+  constexpr double kRoundShift = 0x1.8p52;  // t = y + this holds round(y) in its low mantissa bits
+  constexpr double kLn2Hi = 0x1.62e42fefa3800p-1, kLn2Lo = 0x1.ef35793c76730p-45;
+  const Lanes t = x * std::numbers::log2e + kRoundShift;
+  const Lanes n = t - kRoundShift;
+  const Lanes r = (n * kLn2Hi - x) + n * kLn2Lo;
+  Lanes p = r * (1.0 / 6227020800.0) + 1.0 / 479001600.0;  // 1/13!, 1/12!
+  for (const double c : {1.0 / 39916800.0, 1.0 / 3628800.0, 1.0 / 362880.0, 1.0 / 40320.0, 1.0 / 5040.0,
+                         1.0 / 720.0, 1.0 / 120.0, 1.0 / 24.0, 1.0 / 6.0, 0.5, 1.0, 1.0})
+    p = p * r + c;
+  const LaneBits one = {0x3FF0000000000000, 0x3FF0000000000000, 0x3FF0000000000000, 0x3FF0000000000000};
+  x = p * reinterpret_cast<Lanes>(one - (reinterpret_cast<LaneBits>(t) << 52));
 }
+
+}  // namespace
+
+DbafCloud::DbafCloud(const Vec3List& cloud_W, double sigma) : sigma_(sigma), size_(cloud_W.size()) {
+  if (cloud_W.empty()) return;
+  double lo = cloud_W[0].x(), hi = lo;
+  for (const Vec3& p : cloud_W) lo = std::min(lo, p.x()), hi = std::max(hi, p.x());
+  x0_ = lo;
+  slab_width_ = std::max(kSlabSigmas * sigma, (hi - lo) / (kMaxSlabs - 1));
+  const int slabs = static_cast<int>((hi - lo) / slab_width_) + 1;
+  std::vector<int> slab_of(cloud_W.size());
+  std::vector<std::size_t> count(slabs, 0);
+  for (std::size_t k = 0; k < cloud_W.size(); ++k) {
+    slab_of[k] = std::min(static_cast<int>((cloud_W[k].x() - lo) / slab_width_), slabs - 1);
+    ++count[slab_of[k]];
+  }
+  // Each slab starts on a multiple of 4 and is padded with far points: whole lanes only.
+  slab_start_.assign(slabs + 1, 0);
+  for (int b = 0; b < slabs; ++b) slab_start_[b + 1] = slab_start_[b] + (count[b] + 3) / 4 * 4;
+  x_.assign(slab_start_.back(), kFarAway);
+  y_.assign(slab_start_.back(), kFarAway);
+  z_.assign(slab_start_.back(), kFarAway);
+  std::vector<std::size_t> next(slab_start_.begin(), slab_start_.end() - 1);
+  for (std::size_t k = 0; k < cloud_W.size(); ++k) {  // cloud order within a slab
+    const std::size_t at = next[slab_of[k]]++;
+    x_[at] = cloud_W[k].x();
+    y_[at] = cloud_W[k].y();
+    z_[at] = cloud_W[k].z();
+  }
+}
+
+// Cloned for AVX2 (the same IEEE operations on wider registers, no FMA: the same bits).
+__attribute__((target_clones("avx2", "default")))
+double DbafCloud::operator()(const Vec3& cp) const {
+  if (size_ == 0) return 0.0;
+  const double inv_two_var = 1.0 / (2.0 * sigma_ * sigma_), reach = kCutoffSigmas * sigma_;
+  const int last = static_cast<int>(slab_start_.size()) - 2;
+  const auto slab = [&](double x) { return std::clamp(static_cast<int>(std::floor((x - x0_) / slab_width_)), 0, last); };
+  Lanes sum = {0, 0, 0, 0};
+  if (cp.x() + reach >= x0_ && cp.x() - reach <= x0_ + slab_width_ * (last + 1)) {
+    const Lanes cut = {kMaxExponent, kMaxExponent, kMaxExponent, kMaxExponent};
+    for (std::size_t k = slab_start_[slab(cp.x() - reach)], end = slab_start_[slab(cp.x() + reach) + 1]; k < end;
+         k += 4) {
+      Lanes px, py, pz;
+      std::memcpy(&px, &x_[k], sizeof px);
+      std::memcpy(&py, &y_[k], sizeof py);
+      std::memcpy(&pz, &z_[k], sizeof pz);
+      const Lanes dx = cp.x() - px, dy = cp.y() - py, dz = cp.z() - pz;
+      const Lanes x = (dx * dx + dy * dy + dz * dz) * inv_two_var;
+      const LaneBits inside = x < cut;
+      Lanes term = reinterpret_cast<Lanes>((reinterpret_cast<LaneBits>(x) & inside) |
+                                           (reinterpret_cast<LaneBits>(cut) & ~inside));
+      expMinus(term);
+      sum += reinterpret_cast<Lanes>(reinterpret_cast<LaneBits>(term) & inside);
+    }
+  }
+  const double norm = std::pow(2.0 * std::numbers::pi * sigma_ * sigma_, 1.5);
+  return ((sum[0] + sum[1]) + (sum[2] + sum[3])) / (norm * static_cast<double>(size_));
+}
+
+double dbaf(const Vec3& cp, const Vec3List& cloud_W, double sigma) { return DbafCloud(cloud_W, sigma)(cp); }
 
 double floorHeight(const Scene& scene) {
   double floor_z = std::numeric_limits<double>::infinity();
@@ -40,7 +125,7 @@ double floorHeight(const Scene& scene) {
   return std::isfinite(floor_z) ? floor_z : 0.0;
 }
 
-ObjectFeatures objectFeatures(const SceneObject& object, double floor_z, const Vec3List& cloud_W,
+ObjectFeatures objectFeatures(const SceneObject& object, double floor_z, const DbafCloud& cloud,
                               const FeatureOptions& options) {
   ObjectFeatures f;
   const Vec3 c = object.centreOfMass();
@@ -55,7 +140,7 @@ ObjectFeatures objectFeatures(const SceneObject& object, double floor_z, const V
     for (int side = 0; side < 2; ++side) {
       Vec3 cp = c;
       cp[axis] += side == 0 ? -options.d : options.d;
-      f.dbaf[2 * axis + side] = dbaf(cp, cloud_W, options.sigma);
+      f.dbaf[2 * axis + side] = cloud(cp);
     }
   return f;
 }
@@ -75,9 +160,10 @@ PairFeatures pairFeatures(const ObjectFeatures& x, const ObjectFeatures& y) {
 std::vector<ObjectFeatures> detectedFeatures(const Scene& detected, const Vec3List& cloud_W,
                                              const FeatureOptions& options) {
   const double floor_z = floorHeight(detected);
+  const DbafCloud cloud(cloud_W, options.sigma);
   std::vector<ObjectFeatures> features;
   for (int i : detected.movableObjects())
-    features.push_back(objectFeatures(detected.objects[i], floor_z, cloud_W, options));
+    features.push_back(objectFeatures(detected.objects[i], floor_z, cloud, options));
   return features;
 }
 

@@ -4,6 +4,8 @@
 
 #include "../common/test_scenes.hpp"
 
+#include <unpile/core/random.hpp>
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -28,6 +30,44 @@ TEST(Dbaf, IsTheMeanGaussianDensityOfTheCloud) {
   // A lone point at the interest point gives the density's peak.
   EXPECT_DOUBLE_EQ(dbaf(Vec3::Zero(), {Vec3::Zero()}, sigma), term(0.0, sigma));
   EXPECT_EQ(dbaf(cp, {}, sigma), 0.0);
+}
+
+// The plain sum of eq. 5.10 over every point, with std::exp and no cut-off.
+double plainDbaf(const Vec3& cp, const Vec3List& cloud, double sigma) {
+  double sum = 0.0;
+  for (const Vec3& p : cloud) sum += term((cp - p).squaredNorm(), sigma);
+  return sum / static_cast<double>(cloud.size());
+}
+
+TEST(Dbaf, MatchesThePlainSumWithinTheStatedError) {
+  // dbaf leaves out the points beyond 6 sigma (each below e^-18 of the peak) and
+  // evaluates e^-x to 2e-15: within 1e-12 relative plus e^-18 of the peak.
+  const double sigma = 0.1;
+  Random random(7);
+  Vec3List cloud;
+  for (int k = 0; k < 20000; ++k)
+    cloud.push_back(Vec3(random.uniform(-1.5, 1.5), random.uniform(-0.5, 0.5), random.uniform(0.0, 1.0)));
+  const double peak_error = std::exp(-18.0) * term(0.0, sigma);
+  for (const Vec3& cp : {Vec3(0, 0, 0.5), Vec3(1.4, 0.4, 0.9), Vec3(-3, 0, 0.5), Vec3(0.3, -0.2, 0.1)}) {
+    const double exact = plainDbaf(cp, cloud, sigma);
+    EXPECT_NEAR(dbaf(cp, cloud, sigma), exact, 1e-12 * exact + peak_error) << cp.transpose();
+  }
+  // Across the cut-off: a point at 5.99 sigma counts in full, one at 6.01 sigma not at all.
+  const double inside = dbaf(Vec3::Zero(), {Vec3(5.99 * sigma, 0, 0)}, sigma);
+  EXPECT_NEAR(inside, term(std::pow(5.99 * sigma, 2), sigma), 1e-14 * inside);
+  EXPECT_EQ(dbaf(Vec3::Zero(), {Vec3(0, 6.01 * sigma, 0)}, sigma), 0.0);
+}
+
+TEST(Dbaf, ExponentialIsAccurateOverTheWholeRange) {
+  // One point at distance r: the term is e^(-r^2 / 2 sigma^2) of the peak, for
+  // exponents x from 0 up to the cut-off at 18. The exponential's own error is
+  // below 2e-15; an ulp of x near 18 moves e^-x by another 4e-15.
+  const double sigma = 1.0;
+  for (int k = 0; k < 1800; ++k) {
+    const double x = 0.01 * k, r = std::sqrt(2.0 * x);
+    const double expected = std::exp(-r * r / 2.0);
+    EXPECT_NEAR(dbaf(Vec3::Zero(), {Vec3(0, 0, r)}, sigma) / term(0.0, sigma), expected, 1e-14 * expected) << x;
+  }
 }
 
 class BoxOnBox : public ::testing::Test {
@@ -56,7 +96,8 @@ TEST_F(BoxOnBox, HeightsBoxesAndDbafOfEachObject) {
     const Vec3 cp = c + offsets[k];
     const double expected =
         (term((cp - cloud[0]).squaredNorm(), 0.2) + term((cp - cloud[1]).squaredNorm(), 0.2)) / 2.0;
-    EXPECT_NEAR(f[0].dbaf[k], expected, 1e-12 * std::max(expected, 1e-300)) << k;
+    // Within dbaf's stated error: terms beyond 6 sigma (1.2 m here) are left out.
+    EXPECT_NEAR(f[0].dbaf[k], expected, 1e-12 * expected + std::exp(-18.0) * term(0.0, 0.2)) << k;
   }
   // cp1 of A lies on the point of its -x face: the largest of its six.
   EXPECT_EQ(std::max_element(f[0].dbaf.begin(), f[0].dbaf.end()) - f[0].dbaf.begin(), 0);

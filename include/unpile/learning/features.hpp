@@ -27,7 +27,26 @@ const std::array<std::string, kPairFeatureCount>& pairFeatureNames();
 // f(cp) of eq. 5.10: the mean over the cloud of the 3-D normal density N(cp; p_k, sigma^2 I),
 // in m^-3. (The thesis prints the normaliser as sqrt((2 pi sigma)^3); the density's is
 // (2 pi sigma^2)^(3/2). A constant factor either way.) An empty cloud gives 0.
+// Points farther than 6 sigma are left out and e^-x is evaluated to 2e-15, so
+// the value is the plain sum's within 1e-12 of it plus e^-18 of the peak density
+// (features.cpp; tests/learning/features_test.cpp checks both).
 double dbaf(const Vec3& cp, const Vec3List& cloud_W, double sigma);
+
+// The same f(cp) for many interest points of one cloud: the points binned once into
+// slabs along x (each interest point visits only the slabs within 6 sigma of it) and
+// laid out for four-lane arithmetic. Same cloud, same bits on every machine.
+class DbafCloud {
+ public:
+  DbafCloud(const Vec3List& cloud_W, double sigma);
+  double operator()(const Vec3& cp) const;
+
+ private:
+  double sigma_;
+  std::size_t size_;  // points of the cloud
+  double x0_ = 0.0, slab_width_ = 1.0;
+  std::vector<std::size_t> slab_start_;  // slab b holds [slab_start_[b], slab_start_[b + 1])
+  std::vector<double> x_, y_, z_;        // the points slab by slab, padded with far ones
+};
 
 // The height of the floor the pile stands on: the lowest top face among the
 // static objects (the container floor), or without static objects the lowest
@@ -41,7 +60,7 @@ struct ObjectFeatures {
   std::array<double, 6> dbaf{};      // FDBAF (eq. 5.12)
 };
 
-ObjectFeatures objectFeatures(const SceneObject& object, double floor_z, const Vec3List& cloud_W,
+ObjectFeatures objectFeatures(const SceneObject& object, double floor_z, const DbafCloud& cloud,
                               const FeatureOptions& options);
 PairFeatures pairFeatures(const ObjectFeatures& x, const ObjectFeatures& y);
 
