@@ -61,7 +61,7 @@ find_path(XGBOOST_INCLUDE_DIR xgboost/c_api.h REQUIRED)
 find_library(XGBOOST_LIBRARY xgboost REQUIRED)
 
 # One target per module: core <- geometry <- scene <- {io, refine, contacts};
-# contacts <- statics <- decision; core <- worlds.
+# contacts <- statics <- decision; core <- worlds; {learning, worlds} <- evaluation.
 # Each module is installed and exported as unpile::<name> (cmake/unpileConfig.cmake.in).
 function(unpile_module name)
   cmake_parse_arguments(M "" "" "SOURCES;PUBLIC;PRIVATE" ${ARGN})
@@ -174,12 +174,18 @@ unpile_module(learning
 target_include_directories(unpile_learning SYSTEM PRIVATE ${OPENCV_INCLUDE_DIR} ${LIBSVM_INCLUDE_DIR} ${XGBOOST_INCLUDE_DIR})
 install(FILES ${UNPILE_DEFAULT_MODEL} DESTINATION ${CMAKE_INSTALL_DATADIR}/unpile/models OPTIONAL)
 
+# `unpile evaluate`: classifiers and their decision makers on held-out piles (thesis §5.5.4).
+unpile_module(evaluation
+  SOURCES src/evaluation/metrics.cpp src/evaluation/evaluation.cpp src/evaluation/evaluation_report.cpp
+  PUBLIC unpile::learning unpile::worlds)
+
 # The whole library: unpile::unpile.
 add_library(unpile INTERFACE)
 add_library(unpile::unpile ALIAS unpile)
 target_link_libraries(unpile INTERFACE unpile::geometry unpile::scene unpile::io unpile::refine
                                        unpile::contacts unpile::statics unpile::decision unpile::report unpile::sensing
-                                       unpile::simulation unpile::exchange unpile::learning unpile::worlds)
+                                       unpile::simulation unpile::exchange unpile::learning unpile::worlds
+                                       unpile::evaluation)
 install(TARGETS unpile EXPORT unpileTargets)
 install(DIRECTORY include/unpile TYPE INCLUDE)
 install(FILES LICENSE README.md TYPE DOC)

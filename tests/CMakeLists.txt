@@ -14,7 +14,7 @@ function(unpile_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-foreach(module core geometry scene io refine cli contacts statics decision sensing simulation exchange learning worlds)
+foreach(module core geometry scene io refine cli contacts statics decision sensing simulation exchange learning worlds evaluation)
   file(GLOB ${module}_sources CONFIGURE_DEPENDS ${module}/*_test.cpp)
 endforeach()
 # The parallel loop is private to the modules (src/core/parallel.hpp): its test reaches into src.
@@ -53,6 +53,9 @@ if(simulation_sources)
 endif()
 if(learning_sources)
   unpile_test(learning_tests SOURCES ${learning_sources} LIBS unpile::learning unpile::decision)
+endif()
+if(evaluation_sources)
+  unpile_test(evaluation_tests SOURCES ${evaluation_sources} LIBS unpile::evaluation)
 endif()
 
 # Exports read back by the tools they are for: MuJoCo, urdfdom (ROS), assimp.

@@ -16,6 +16,7 @@ add_custom_command(OUTPUT ${viewer_page}
 add_executable(unpile_cli main.cpp command_suggestion.cpp option_checks.cpp refine_commands.cpp analysis_commands.cpp
                           analysis_options.cpp simulation_commands.cpp scan_command.cpp view_command.cpp view_data.cpp
                           export_command.cpp pile_inputs.cpp learning_commands.cpp worlds_commands.cpp
+                          evaluate_command.cpp
                           ${viewer_page})
 set_target_properties(unpile_cli PROPERTIES OUTPUT_NAME unpile)
 target_compile_definitions(unpile_cli PRIVATE UNPILE_VERSION="${PROJECT_VERSION}")

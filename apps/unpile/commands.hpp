@@ -33,5 +33,6 @@ Action addDataset(CLI::App& app);
 Action addLearn(CLI::App& app);
 Action addWorlds(CLI::App& app);
 Action addDecide(CLI::App& app);
+Action addEvaluate(CLI::App& app);
 
 }  // namespace unpile::cli

@@ -64,6 +64,9 @@ int main(int argc, char** argv) {
       "(thesis Table 5.2)", unpile::cli::addWorlds);
   add("decide", "the object of least expected cost to remove when only some objects are detected: P(SUPP) from "
       "a support model, consistent possible worlds (thesis §5.3.3-5.4)", unpile::cli::addDecide);
+  add("evaluate", "support classifiers and their decision makers on held-out piles: success rate, BER, ROC, "
+      "entropy, MSE(cost) against random and highest-object DMs, learning curve (thesis §5.5.4)",
+      unpile::cli::addEvaluate);
 
   // The app takes no positional argument: the first that is not an option names the command.
   for (int k = 1; k < argc; ++k) {

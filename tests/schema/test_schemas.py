@@ -172,6 +172,26 @@ class Outputs:
                "--folds", 2, *extra, cwd=self.dir)
         return json.loads((self.dir / "learn.json").read_text())
 
+    def evaluated(self):
+        """evaluate on 12 sets of three objects (every ordered pair, label h_x < h_y), with a learning curve."""
+        def make():
+            self.learned()
+            header = (self.dir / "learn.csv").read_text().splitlines()[0]
+            rows = [header]
+            for k in range(12):
+                heights = {"A": (k % 5) / 5, "B": (k % 3) / 3, "C": (k % 7) / 7}
+                for x in "ABC":
+                    for y in "ABC":
+                        if x != y:
+                            f = [heights[x], heights[y]] + [((k * 31 + j * 17) % 100) / 100 for j in range(18)]
+                            rows.append(f"q{k},{'box' if k % 2 else 'mix'},0,{x},{y},0.1,0.25," +
+                                        ",".join(map(str, f)) + f",{int(f[0] < f[1])}")
+            (self.dir / "eval.csv").write_text("\n".join(rows) + "\n")
+            unpile("evaluate", "--data", "eval.csv", "--model", "learned.model", "--out-dir", "evaluated",
+                   "--curve-data", "learn.csv", "--curve-fractions", 0.5, 1, "--curve-folds", 2, cwd=self.dir)
+            return json.loads((self.dir / "evaluated" / "evaluate.json").read_text())
+        return self.once("evaluated", make)
+
     def probabilities(self):
         """P(SUPP) for every ordered pair of STACK's objects, as decide --probabilities reads them."""
         def make():
@@ -241,6 +261,7 @@ REPORTS = [
     ("scan --scene-out", "scene.schema.json", lambda o: (o.scan(), json.loads((o.dir / "scanned.json").read_text()))[1]),
     ("learn", "learn.schema.json", lambda o: o.learned()),
     ("learn --test", "learn.schema.json", lambda o: o.learned("--test", "learn.csv")),
+    ("evaluate --curve-data", "evaluate.schema.json", lambda o: o.evaluated()),
     ("worlds --objects 5", "worlds.schema.json", lambda o: o.stdout("worlds", "--objects", 5)),
     ("decide --complete", "decide.schema.json", lambda o: o.stdout("decide", TRUTH, "--complete")),
     ("decide --complete: cannot stand", "decide.schema.json", lambda o: o.stdout("decide", NOISY, "--complete")),
