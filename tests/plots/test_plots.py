@@ -61,3 +61,18 @@ def test_svgs_draw_one_line_per_series(out):
         drawn = [p.get("d") for p in paths if p is not None and "clip-path" in p.attrib]
         through_all = [d for d in drawn if d.count("L") == points - 1]  # grid lines have one segment
         assert len(through_all) == series, f"{name}: {len(through_all)} series"
+
+
+def test_evaluation_figures_from_the_committed_run(tmp_path):
+    """scripts/plot_evaluation.py on the tables of the run docs/evaluation.md reports
+    (docs/figures/evaluation/): every figure it draws is well-formed and committed."""
+    tables = REPO / "docs" / "figures" / "evaluation"
+    subprocess.run(["/usr/bin/python3", str(REPO / "scripts" / "plot_evaluation.py"), str(tables), str(tmp_path)],
+                   check=True, capture_output=True, timeout=120)
+    models = {r[0] for r in rows(tables / "summary.csv")[1:]}
+    names = ["evaluation_roc", "evaluation_mse", "evaluation_learning_curve"]
+    names += ["evaluation_bins_" + pathlib.Path(m).stem for m in models]
+    for name in names:
+        ET.parse(tmp_path / f"{name}.svg")
+        assert (tmp_path / f"{name}.png").stat().st_size > 10000, name
+        assert (REPO / "docs" / "figures" / f"{name}.svg").exists(), name

@@ -188,7 +188,7 @@ class Outputs:
                                         ",".join(map(str, f)) + f",{int(f[0] < f[1])}")
             (self.dir / "eval.csv").write_text("\n".join(rows) + "\n")
             unpile("evaluate", "--data", "eval.csv", "--model", "learned.model", "--out-dir", "evaluated",
-                   "--curve-data", "learn.csv", "--curve-fractions", 0.5, 1, "--curve-folds", 2, cwd=self.dir)
+                   "--curve-data", "learn.csv", "--curve-fractions", 0.75, 1, "--curve-folds", 2, cwd=self.dir)
             return json.loads((self.dir / "evaluated" / "evaluate.json").read_text())
         return self.once("evaluated", make)
 
