@@ -112,11 +112,7 @@ const char* criterionName(Criterion criterion) {
 std::vector<LearningCurvePoint> learningCurve(const TrainingTable& training, const TrainingTable& held_out,
                                               const LearnOptions& options, const std::vector<double>& fractions,
                                               const std::string& name) {
-  std::vector<std::string> piles;
-  for (const TrainingRow& r : training.rows)
-    if (std::find(piles.begin(), piles.end(), r.pile) == piles.end()) piles.push_back(r.pile);
-  Random random(options.seed);
-  for (int k = static_cast<int>(piles.size()) - 1; k > 0; --k) std::swap(piles[k], piles[random.index(k + 1)]);
+  const std::vector<std::string> piles = shuffledPiles(training.rows, options.seed);
   std::vector<LearningCurvePoint> curve;
   for (double f : fractions) {
     const int count = static_cast<int>(std::ceil(f * static_cast<double>(piles.size())));

@@ -112,8 +112,10 @@ nlohmann::json evaluationJson(const EvaluationInputs& inputs, const std::vector<
   for (const ModelEvaluation& m : models) {
     nlohmann::json by_kind = nlohmann::json::array();
     for (const std::string& kind : kindsOf(sets)) by_kind.push_back(kindSummary(kind, sets, table, m));
-    report["models"].push_back(
-        {{"name", m.name}, {"learner", learnerName(m.learner)}, {"by_kind", by_kind}, {"bins", binsOf(sets, m, inputs.bins)}});
+    report["models"].push_back({{"name", m.name},
+                                {"learner", learnerName(m.learner)},
+                                {"by_kind", by_kind},
+                                {"bins", binsOf(sets, m, inputs.bins)}});
   }
   report["learning_curve"] = nullptr;
   if (!inputs.curve_data.empty()) {

@@ -91,7 +91,9 @@ double DbafCloud::operator()(const Vec3& cp) const {
   if (size_ == 0) return 0.0;
   const double inv_two_var = 1.0 / (2.0 * sigma_ * sigma_), reach = kCutoffSigmas * sigma_;
   const int last = static_cast<int>(slab_start_.size()) - 2;
-  const auto slab = [&](double x) { return std::clamp(static_cast<int>(std::floor((x - x0_) / slab_width_)), 0, last); };
+  const auto slab = [&](double x) {
+    return std::clamp(static_cast<int>(std::floor((x - x0_) / slab_width_)), 0, last);
+  };
   Lanes sum = {0, 0, 0, 0};
   if (cp.x() + reach >= x0_ && cp.x() - reach <= x0_ + slab_width_ * (last + 1)) {
     const Lanes cut = {kMaxExponent, kMaxExponent, kMaxExponent, kMaxExponent};

@@ -25,16 +25,6 @@ struct Part {
   }
 };
 
-// Piles in order of first appearance, then shuffled by the seed.
-std::vector<std::string> shuffledPiles(const std::vector<TrainingRow>& rows, std::uint64_t seed) {
-  std::vector<std::string> piles;
-  for (const TrainingRow& r : rows)
-    if (std::find(piles.begin(), piles.end(), r.pile) == piles.end()) piles.push_back(r.pile);
-  Random random(seed);
-  for (int k = static_cast<int>(piles.size()) - 1; k > 0; --k) std::swap(piles[k], piles[random.index(k + 1)]);
-  return piles;
-}
-
 SupportModel trainModel(Learner learner, const FeatureOptions& features, const nlohmann::json& params,
                         const Part& part, std::uint64_t seed) {
   const FeatureScaling scaling = FeatureScaling::fit(part.x);
@@ -45,6 +35,15 @@ SupportModel trainModel(Learner learner, const FeatureOptions& features, const n
 }
 
 }  // namespace
+
+std::vector<std::string> shuffledPiles(const std::vector<TrainingRow>& rows, std::uint64_t seed) {
+  std::vector<std::string> piles;
+  for (const TrainingRow& r : rows)
+    if (std::find(piles.begin(), piles.end(), r.pile) == piles.end()) piles.push_back(r.pile);
+  Random random(seed);
+  for (int k = static_cast<int>(piles.size()) - 1; k > 0; --k) std::swap(piles[k], piles[random.index(k + 1)]);
+  return piles;
+}
 
 ClassifierMetrics classifierMetrics(const std::vector<double>& p, const std::vector<int>& labels) {
   ClassifierMetrics m;

@@ -21,6 +21,10 @@ struct LearnOptions {
   std::vector<nlohmann::json> grid;  // empty: hyperGrid(learner)
 };
 
+// The piles of the rows in order of first appearance, then shuffled by the seed
+// (the order the test split and the folds take them in).
+std::vector<std::string> shuffledPiles(const std::vector<TrainingRow>& rows, std::uint64_t seed);
+
 // Binary classification metrics at the threshold 0.5 (success rate = accuracy,
 // thesis §5.5.1; balanced error rate eq. 5.30), and of the probabilities.
 struct ClassifierMetrics {
