@@ -27,9 +27,11 @@ void checkSameFeatures(const FeatureOptions& expected, const FeatureOptions& got
     throw InputError(file, "", "sigma", "sigma and d differ from those of the held-out rows");
 }
 
-int runEvaluate(const EvaluateArgs& a) {
-  if (a.curve_data.empty() && a.curve_fractions != EvaluateArgs{}.curve_fractions)
-    throw InputError("unpile evaluate", "", "--curve-fractions", "only with --curve-data");
+// `curve_options`: the learning curve's options, each usable only with --curve-data.
+int runEvaluate(const EvaluateArgs& a, const std::vector<const CLI::Option*>& curve_options) {
+  for (const CLI::Option* option : curve_options)
+    if (a.curve_data.empty() && option->count() > 0)
+      throw InputError("unpile evaluate", "", option->get_name(), "only with --curve-data");
   const TrainingTable table = readTrainingCsv(a.data);
   if (table.rows.empty()) throw InputError(a.data, "", "rows", "no rows to evaluate on");
   const std::vector<HeldOutSet> sets = heldOutSets(table, a.data);
@@ -94,13 +96,14 @@ Action addEvaluate(CLI::App& app) {
       ->check(between(1, 100));
   app.add_option("--curve-data", a->curve_data,
                  "training CSV: also the learning curve (thesis Fig. 5.10), learn on fractions of its piles");
-  app.add_option("--curve-model", a->curve_model, "learner of the learning curve: rf, svm, mlp or gbdt")
-      ->check(CLI::IsMember({"rf", "svm", "mlp", "gbdt"}));
-  app.add_option("--curve-fractions", a->curve_fractions, "fractions of the training piles, each in (0, 1]")
-      ->check(between(1e-6, 1.0));
-  app.add_option("--curve-folds", a->curve_folds, "cross-validation folds of each learning-curve model")
-      ->check(between(2, 20));
-  return [a] { return runEvaluate(*a); };
+  const std::vector<const CLI::Option*> curve_options = {
+      app.add_option("--curve-model", a->curve_model, "learner of the learning curve: rf, svm, mlp or gbdt")
+          ->check(CLI::IsMember({"rf", "svm", "mlp", "gbdt"})),
+      app.add_option("--curve-fractions", a->curve_fractions, "fractions of the training piles, each in (0, 1]")
+          ->check(between(1e-6, 1.0)),
+      app.add_option("--curve-folds", a->curve_folds, "cross-validation folds of each learning-curve model")
+          ->check(between(2, 20))};
+  return [a, curve_options] { return runEvaluate(*a, curve_options); };
 }
 
 }  // namespace unpile::cli
