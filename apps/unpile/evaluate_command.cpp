@@ -45,15 +45,18 @@ int runEvaluate(const EvaluateArgs& a, const std::vector<const CLI::Option*>& cu
     training = readTrainingCsv(a.curve_data);
     checkSameFeatures(table.options, training->options, a.curve_data);
   }
+  // The folder is made only once everything is computed: no empty folder is left after an error.
   const std::filesystem::path dir(a.out_dir);
-  std::error_code error;
-  std::filesystem::create_directories(dir, error);
-  if (!std::filesystem::is_directory(dir))
-    throw InputError(a.out_dir, "", "--out-dir", "is not a folder and cannot be made one");
   const std::string report_file = (dir / "evaluate.json").string(), summary_file = (dir / "summary.csv").string(),
                     bins_file = (dir / "bins.csv").string(), sets_file = (dir / "sets.csv").string(),
                     curve_file = (dir / "learning_curve.csv").string();
-  for (const std::string& file : {report_file, summary_file, bins_file, sets_file, curve_file}) checkWritable(file);
+  if (std::filesystem::exists(dir)) {
+    if (!std::filesystem::is_directory(dir)) throw InputError(a.out_dir, "", "--out-dir", "is not a folder");
+    for (const std::string& file : {report_file, summary_file, bins_file, sets_file, curve_file})
+      checkWritable(file);
+  } else {
+    checkWritable(a.out_dir);  // its parent folder exists and may be written
+  }
 
   std::vector<ModelEvaluation> evaluations;
   for (std::size_t k = 0; k < models.size(); ++k)
@@ -70,6 +73,7 @@ int runEvaluate(const EvaluateArgs& a, const std::vector<const CLI::Option*>& cu
   const nlohmann::json report = evaluationJson(inputs, sets, table, evaluations, curve);
   // Every table is made before the first is written.
   const std::string summary = summaryCsv(report), bins = binsCsv(report), per_set = setsCsv(sets, evaluations);
+  std::filesystem::create_directories(dir);
   writeText(summary, summary_file);
   writeText(bins, bins_file);
   writeText(per_set, sets_file);
