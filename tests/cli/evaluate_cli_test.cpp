@@ -107,6 +107,13 @@ TEST_F(EvaluateCli, BadInputExitsTwoAndWritesNothing) {
   r = run("evaluate --data d.csv --model " + quote(kShippedModel) + " --out-dir out --curve-fractions 0.5");
   EXPECT_EQ(r.status, 2);
   EXPECT_EQ(r.err, "unpile evaluate: field '--curve-fractions': only with --curve-data\n");
+  r = run("evaluate --data d.csv --model " + quote(kShippedModel) + " --out-dir out --curve-folds 3");
+  EXPECT_EQ(r.err, "unpile evaluate: field '--curve-folds': only with --curve-data\n");
+  // A learning curve on a quarter of four piles: one pile, too few to split (found after the models ran).
+  r = run("evaluate --data d.csv --model " + quote(kShippedModel) + " --out-dir out --curve-data d.csv "
+          "--curve-fractions 0.25");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("d.csv (1 piles)"), std::string::npos) << r.err;
   r = run("evaluate --data d.csv --model no.model --out-dir out");
   EXPECT_EQ(r.status, 2);
   // Rows of another sigma than the model's.
