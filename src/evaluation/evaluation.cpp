@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <sstream>
 
 namespace unpile {
 namespace {
@@ -120,8 +121,9 @@ std::vector<LearningCurvePoint> learningCurve(const TrainingTable& training, con
     TrainingTable part{{}, training.options};
     for (const TrainingRow& r : training.rows)
       if (std::find(chosen.begin(), chosen.end(), r.pile) != chosen.end()) part.rows.push_back(r);
-    const std::string part_name = name + " (" + std::to_string(count) + " piles)";
-    const LearnResult result = learnSupportModel(part, options, part_name);
+    std::ostringstream part_name;
+    part_name << name << " (fraction " << f << ": " << count << " of " << piles.size() << " piles)";
+    const LearnResult result = learnSupportModel(part, options, part_name.str());
     curve.push_back({f, count, result.train_rows, evaluate(result.model, held_out)});
   }
   return curve;

@@ -113,7 +113,7 @@ TEST_F(EvaluateCli, BadInputExitsTwoAndWritesNothing) {
   r = run("evaluate --data d.csv --model " + quote(kShippedModel) + " --out-dir out --curve-data d.csv "
           "--curve-fractions 0.25");
   EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.err.find("d.csv (1 piles)"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("d.csv (fraction 0.25: 1 of 4 piles)"), std::string::npos) << r.err;
   r = run("evaluate --data d.csv --model no.model --out-dir out");
   EXPECT_EQ(r.status, 2);
   // Rows of another sigma than the model's.
