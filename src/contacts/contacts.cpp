@@ -4,6 +4,8 @@
 
 #include "convex2d.hpp"
 
+#include <algorithm>
+
 namespace unpile {
 
 using contacts_detail::Vec2List;
@@ -76,7 +78,10 @@ std::optional<Contact> contactBetween(const ConvexPolyhedron& A, const Isometry3
                                       const Isometry3& X_WB, const ContactOptions& options) {
   if (comesFirst(A, X_WA, B, X_WB)) return orderedContact(A, X_WA, B, X_WB, options);
   std::optional<Contact> c = orderedContact(B, X_WB, A, X_WA, options);
-  if (c) c->normal = -c->normal;
+  if (c) {  // the same contact seen from the other side: counter-clockwise about the reversed normal
+    c->normal = -c->normal;
+    std::reverse(c->points.begin(), c->points.end());
+  }
   return c;
 }
 

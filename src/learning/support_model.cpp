@@ -35,9 +35,9 @@ Learner learnerFromName(const std::string& name) {
 }
 
 Vec3List cloudInWorld(const SceneDocument& doc, const std::vector<LabelledPoint>& cloud) {
-  Vec3List points;
-  points.reserve(cloud.size());
-  for (const LabelledPoint& p : cloud) points.push_back(doc.q_IS * Vec3(p.x, p.y, p.z));
+  const Mat3 R_IS = doc.q_IS.toRotationMatrix();  // once, not a quaternion product per point
+  Vec3List points(cloud.size());
+  for (std::size_t k = 0; k < cloud.size(); ++k) points[k] = R_IS * Vec3(cloud[k].x, cloud[k].y, cloud[k].z);
   return points;
 }
 

@@ -22,8 +22,9 @@ class Matrix {
     data.reserve(rows.size() * kPairFeatureCount);
     for (const PairFeatures& f : rows)
       for (double v : f) data.push_back(static_cast<float>(v));
-    check(XGDMatrixCreateFromMat(data.data(), rows.size(), kPairFeatureCount, std::numeric_limits<float>::quiet_NaN(),
-                                 &handle_));
+    // One thread, as the booster: OpenMP's idle workers would spin on the CPU for longer than the copy takes.
+    check(XGDMatrixCreateFromMat_omp(data.data(), rows.size(), kPairFeatureCount,
+                                     std::numeric_limits<float>::quiet_NaN(), &handle_, 1));
   }
   ~Matrix() { XGDMatrixFree(handle_); }
   Matrix(const Matrix&) = delete;

@@ -1,6 +1,6 @@
 // Fuzz harness: contact extraction (thesis §5.2.1) between two posed hulls. A
 // contact has a unit normal, finite points and a gap within the tolerance;
-// contactBetween(A, B) and (B, A) give the same contact.
+// contactBetween(A, B) and (B, A) give the same contact, seen from either side.
 #include <unpile/contacts/contacts.hpp>
 
 #include "fuzz_shapes.hpp"
@@ -23,10 +23,18 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   // The same contact in either order, the normal reversed: exactly, also at an
   // exact touch where several separating axes tie (the input that showed the
-  // order dependence is corpus/contacts/exact_touch_asymmetry).
+  // order dependence is corpus/contacts/exact_touch_asymmetry). Two identical
+  // hulls at one pose have no side to point from: either normal is right, and
+  // both orders give the same contact.
+  bool identical = A.vertices().size() == B.vertices().size();
+  for (std::size_t k = 0; identical && k < A.vertices().size(); ++k)
+    identical = X_WA * A.vertices()[k] == X_WB * B.vertices()[k];
   FUZZ_CHECK(ab.has_value() == ba.has_value());
   if (ab && ba) {
-    FUZZ_CHECK(ab->type == ba->type && ab->gap == ba->gap && ab->normal == -ba->normal && ab->points == ba->points);
+    const Vec3List reversed(ba->points.rbegin(), ba->points.rend());
+    FUZZ_CHECK(ab->type == ba->type && ab->gap == ba->gap);
+    FUZZ_CHECK(identical ? ab->normal == ba->normal && ab->points == ba->points
+                         : ab->normal == -ba->normal && ab->points == reversed);
   }
   return 0;
 }

@@ -39,7 +39,8 @@ std::vector<Contact> findContacts(const Scene& scene, const ContactOptions& opti
 
 // The contact between two posed convex hulls, if they touch within tolerance;
 // `a`/`b` and their ids are left unset for the caller to fill. Symmetric:
-// (B, A) gives the same contact with the normal reversed.
+// (B, A) gives the same contact with the normal reversed (the very same one
+// for two identical hulls at one pose, which have no side to point from).
 std::optional<Contact> contactBetween(const ConvexPolyhedron& A, const Isometry3& X_WA, const ConvexPolyhedron& B,
                                       const Isometry3& X_WB, const ContactOptions& options = {});
 
