@@ -135,7 +135,7 @@ void bindAnalysisResult(py::module_& m) {
   py::class_<AnalysisResult>(m, "Analysis", "The support analysis of a scene (unpile analyze).")
       .def_property_readonly("equilibrium", [](const AnalysisResult& a) { return a.analysis.support.equilibrium; })
       .def_property_readonly("friction_model", [](const AnalysisResult& a) {
-        return a.analysis.support.side_friction ? "side_friction" : "thesis";
+        return frictionModelName(a.analysis.support);
       })
       .def_property_readonly("unstable", [](const AnalysisResult& a) {
         return a.analysis.support.unstable_ids;

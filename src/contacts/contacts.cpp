@@ -83,12 +83,17 @@ std::optional<Contact> contactBetween(const ConvexPolyhedron& A, const Isometry3
   return c;
 }
 
-std::vector<Contact> findContacts(const Scene& scene, const ContactOptions& options) {
+namespace {
+
+// The contacts of every object pair the broadphase offers for which `wanted` holds.
+template <typename Wanted>
+std::vector<Contact> contactsOfPairs(const Scene& scene, const ContactOptions& options, Wanted wanted) {
   std::vector<Aabb> boxes;
   for (const SceneObject& o : scene.objects) boxes.push_back(o.aabb());
   std::vector<Contact> contacts;
   for (auto [a, b] : overlappingBoxPairs(boxes, 0.5 * options.tolerance)) {
     if (scene.objects[a].is_static && scene.objects[b].is_static) continue;
+    if (!wanted(a, b)) continue;
     if (scene.objects[a].is_static) std::swap(a, b);  // the movable one is `a`, as in docs/format.md's example
     const SceneObject& A = scene.objects[a];
     const SceneObject& B = scene.objects[b];
@@ -103,6 +108,16 @@ std::vector<Contact> findContacts(const Scene& scene, const ContactOptions& opti
         }
   }
   return contacts;
+}
+
+}  // namespace
+
+std::vector<Contact> findContacts(const Scene& scene, const ContactOptions& options) {
+  return contactsOfPairs(scene, options, [](int, int) { return true; });
+}
+
+std::vector<Contact> findContactsOf(const Scene& scene, const std::vector<char>& of, const ContactOptions& options) {
+  return contactsOfPairs(scene, options, [&](int a, int b) { return of[a] || of[b]; });
 }
 
 }  // namespace unpile

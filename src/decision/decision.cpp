@@ -38,10 +38,46 @@ void Decision::rankSafest() {
     }
 }
 
+namespace {
+
+// The automatic model's last step (SupportOptions::contact_band): the pile cannot
+// stand even with side friction, so the contacts of every pair with an object
+// that cannot stand are found again within the band. Kept only when the pile
+// then stands.
+void tryContactBand(const Scene& scene, const AnalysisOptions& options, SceneAnalysis& a) {
+  std::vector<char> failing(scene.objects.size(), 0);
+  for (int u : a.support.unstable) failing[u] = 1;
+  std::vector<Contact> contacts;
+  for (const Contact& c : a.contacts)
+    if (!failing[c.a] && !failing[c.b]) contacts.push_back(c);
+  ContactOptions band = options.contacts;
+  band.tolerance = options.support.contact_band;
+  for (Contact& c : findContactsOf(scene, failing, band)) contacts.push_back(std::move(c));
+  SupportOptions side = options.support;
+  side.statics.side_friction = true;
+  side.side_friction_when_needed = false;
+  SupportReport banded = analyzeSupport(scene, contacts, side);
+  if (!banded.equilibrium) return;
+  banded.side_friction_automatic = banded.contact_band = true;
+  const LpCounts& before = a.support.lps;
+  banded.lps.plain += before.plain;
+  banded.lps.regional += before.regional;
+  banded.lps.residual += before.residual;
+  banded.lps.columns += before.columns;
+  banded.lps.failed += before.failed;
+  a.contacts = std::move(contacts);
+  a.support = std::move(banded);
+}
+
+}  // namespace
+
 SceneAnalysis analyzeScene(const Scene& scene, const AnalysisOptions& options) {
   SceneAnalysis a;
   a.contacts = findContacts(scene, options.contacts);
   a.support = analyzeSupport(scene, a.contacts, options.support);
+  if (!a.support.equilibrium && a.support.side_friction_automatic &&
+      options.support.contact_band > options.contacts.tolerance)
+    tryContactBand(scene, options, a);
   a.decision = decide(scene, a.support);
   return a;
 }

@@ -160,7 +160,8 @@ Plan planByIndex(const Scene& scene, const AnalysisOptions& options) {
       }
       if (analysis.support.supports[decision.safest.front()].empty()) {
         step.object = original[highest(rest, decision.safest)];
-        if (analysis.support.equilibrium) {
+        // The quick re-check uses the pile's own contacts: not where the band answered.
+        if (analysis.support.equilibrium && !analysis.support.contact_band) {
           std::vector<int> others;
           for (const ObjectDecision& o : decision.objects)
             if (o.safe() && original[o.object] != step.object) others.push_back(original[o.object]);

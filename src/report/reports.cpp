@@ -27,6 +27,8 @@ std::string standingNotes(const SceneAnalysis& a) {
   std::string s;
   if (a.support.side_friction_automatic)
     s += "friction across vertical contacts allowed: the pile cannot stand as given without it\n";
+  if (a.support.contact_band)
+    s += "contacts of what could not stand found within the contact band: the pile cannot stand without them\n";
   if (!a.support.equilibrium) {
     s += "pile cannot be at rest as given: " + idList(a.support.unstable_ids) + "\n";
     s += "undetermined (not at rest, or touching what is not): " + idList(a.support.undetermined_ids) + "\n";
@@ -103,7 +105,7 @@ nlohmann::json analysisJson(const SceneDocument& doc, const SceneAnalysis& a) {
     objects.push_back(object);
   }
   return {{"equilibrium", a.support.equilibrium},
-          {"friction_model", a.support.side_friction ? "side_friction" : "thesis"},
+          {"friction_model", frictionModelName(a.support)},
           {"friction_model_automatic", a.support.side_friction_automatic},
           {"unstable", a.support.unstable_ids},
           {"undetermined", a.support.undetermined_ids},

@@ -115,6 +115,11 @@ void findUnstable(EquilibriumSolver& solver, const Scene& scene, SupportReport& 
 
 }  // namespace
 
+std::string frictionModelName(const SupportReport& report) {
+  if (report.contact_band) return "side_friction_contact_band";
+  return report.side_friction ? "side_friction" : "thesis";
+}
+
 SupportReport analyzeSupport(const Scene& scene, const std::vector<Contact>& contacts, const SupportOptions& options) {
   const int n = static_cast<int>(scene.objects.size());
   SupportReport report;

@@ -37,6 +37,9 @@ struct Contact {
 // part pair). Pairs of static objects are skipped. Deterministic order.
 std::vector<Contact> findContacts(const Scene& scene, const ContactOptions& options = {});
 
+// The same for the pairs with at least one object flagged in `of` (indexed by object).
+std::vector<Contact> findContactsOf(const Scene& scene, const std::vector<char>& of, const ContactOptions& options);
+
 // The contact between two posed convex hulls, if they touch within tolerance;
 // `a`/`b` and their ids are left unset for the caller to fill.
 std::optional<Contact> contactBetween(const ConvexPolyhedron& A, const Isometry3& X_WA, const ConvexPolyhedron& B,

@@ -26,6 +26,14 @@ struct SupportOptions {
   // off), analyse it with side friction instead. The report says which model
   // answered. Off: the thesis' model as set, whatever the outcome.
   bool side_friction_when_needed = true;
+  // The last step of that automatic model (analyzeScene, not analyzeSupport):
+  // when the pile cannot stand even with side friction, the contacts of what
+  // cannot stand are found again within this gap (m), as a simulator's persistent
+  // contact manifolds keep near-touching points. Bullet keeps a point until it
+  // separates by more than its breaking threshold, 0.02 x the shape's bounding
+  // radius (about 5-10 mm for a carton). The answer changes only when the pile
+  // then stands. Not above the contact tolerance: no band.
+  double contact_band = 0.01;
   int threads = 0;  // removals analysed in parallel; 0: all hardware threads
   // Called after each analysed removal, from any thread, serialised.
   std::function<void(int done, int total)> progress;
@@ -48,12 +56,17 @@ struct SupportReport {
   std::vector<std::string> undetermined_ids;
   bool side_friction = false;            // the model that answered allowed friction across vertical contacts
   bool side_friction_automatic = false;  // ... because the pile could not stand without it
+  bool contact_band = false;             // ... and only with its contacts found within SupportOptions::contact_band
   LpCounts lps;
   std::vector<Act> act;
   std::vector<SupportRelation> support;          // sorted by (supporter, supported)
   std::vector<std::vector<int>> supports;        // per object: movable objects that lose rest without it
   std::vector<std::vector<std::string>> supports_ids;
 };
+
+// The model that answered, as reports name it: "thesis", "side_friction" or
+// "side_friction_contact_band".
+std::string frictionModelName(const SupportReport& report);
 
 SupportReport analyzeSupport(const Scene& scene, const std::vector<Contact>& contacts,
                              const SupportOptions& options = {});
