@@ -205,6 +205,8 @@ REPORTS = [
     ("analyze y up", "analyze.schema.json", lambda o: o.stdout("analyze", DATA / "io/yup_scene.json")),
     ("analyze mixed shapes", "analyze.schema.json", lambda o: o.stdout("analyze", DATA / "io/all_shapes.json")),
     ("analyze mesh shapes", "analyze.schema.json", lambda o: o.stdout("analyze", DATA / "io/mesh_shapes.json")),
+    ("analyze contact band", "analyze.schema.json",
+     lambda o: o.stdout("analyze", DATA / "settled/box49_band.json", "--threads", 1)),
     ("plan truth", "plan.schema.json", lambda o: o.stdout("plan", TRUTH)),
     ("plan noisy: stops", "plan.schema.json", lambda o: o.stdout("plan", NOISY)),
     ("plan lever: held", "plan.schema.json", lambda o: o.stdout("plan", DATA / "analysis/lever.json")),
