@@ -16,7 +16,7 @@ void addAnalysisOptions(CLI::App& app, AnalysisFlags& flags, bool choose_analysi
       ->check(positive());
   app.add_option("--contact-band", flags.options.support.contact_band,
                  "auto model's last step: when the pile cannot stand even with side friction, the contacts of what "
-                 "cannot are found again within this gap, m (default 0.01; not above --contact-tolerance: off)")
+                 "cannot are found again within this gap, m (not above --contact-tolerance: off)")
       ->check(nonNegative());
   app.add_option("--vertical-tolerance-deg", flags.options.support.statics.vertical_plane_tolerance_deg,
                  "separating planes this close to vertical give no ACT relation")

@@ -53,6 +53,7 @@ TEST_F(Cli, OutOfRangeNumbersAreSaidInPlainWords) {
   const std::vector<Case> cases = {
       {"analyze " + s + " --threads -1", "--threads: -1 must be >= 0"},
       {"plan " + s + " --contact-tolerance 0", "--contact-tolerance: 0 must be > 0"},
+      {"analyze " + s + " --contact-band -0.01", "--contact-band: -0.01 must be >= 0"},
       {"analyze " + s + " --friction-edges 2", "--friction-edges: 2 must be from 3 to 64"},
       {"analyze " + s + " --verify -3", "--verify: -3 must be from 0 to 10000"},
       {"oracle " + s + " --threads -2", "--threads: -2 must be >= 0"},
@@ -129,6 +130,7 @@ TEST_F(Cli, HelpShowsTheDefaults) {
       {"analyze", "--contact-tolerance", "=0.005"}, {"analyze", "--friction-edges", "=8"},
       {"analyze", "--analysis", "=cascade"},        {"analyze", "--failure-scope", "=nearest"},
       {"analyze", "--format", "=json"},             {"analyze", "--vertical-tolerance-deg", "=1"},
+      {"analyze", "--contact-band", "=0.01"},
       {"generate", "--objects", "=20"},             {"generate", "--seed", "=1"},
       {"generate", "--kind", "=box"},               {"generate", "--segments", "=36"},
       {"generate", "--settle-time", "=30"},         {"generate", "--box-side", "(default 0.2:0.55)"},
