@@ -57,7 +57,7 @@ std::vector<LabelledPoint> binaryRows(const char* data, const std::vector<Field>
   std::vector<LabelledPoint> points;
   if (rowsAreLabelledPoints(fields)) {
     points.resize(n);
-    std::memcpy(points.data(), data, n * sizeof(LabelledPoint));
+    if (n > 0) std::memcpy(points.data(), data, n * sizeof(LabelledPoint));  // an empty cloud may have no data pointer
     return points;
   }
   points.reserve(n);
