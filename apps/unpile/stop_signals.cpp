@@ -12,7 +12,12 @@ static_assert(std::atomic<int>::is_always_lock_free);
 
 struct sigaction previous_int, previous_term;
 
-void onSignal(int signal) { received.store(signal); }
+void onSignal(int signal) {
+  int none = 0;
+  received.compare_exchange_strong(none, signal);  // the first signal names the stop and the exit status
+  std::signal(SIGINT, SIG_DFL);  // a second signal of either kind ends the run at once
+  std::signal(SIGTERM, SIG_DFL);
+}
 
 }  // namespace
 
@@ -21,11 +26,12 @@ StopOnSignals::StopOnSignals() {
   struct sigaction action = {};
   action.sa_handler = onSignal;
   sigemptyset(&action.sa_mask);
-  // SA_RESETHAND: the handler is used once, so the second signal ends the run;
-  // SA_RESTART: a write in progress is not cut short by the first.
-  action.sa_flags = SA_RESETHAND | SA_RESTART;
-  sigaction(SIGINT, &action, &previous_int);
-  sigaction(SIGTERM, &action, &previous_term);
+  action.sa_flags = SA_RESTART;  // a write in progress is not cut short by the first signal
+  // A signal the caller ignores (nohup, a background job) stays ignored.
+  sigaction(SIGINT, nullptr, &previous_int);
+  sigaction(SIGTERM, nullptr, &previous_term);
+  if (previous_int.sa_handler != SIG_IGN) sigaction(SIGINT, &action, nullptr);
+  if (previous_term.sa_handler != SIG_IGN) sigaction(SIGTERM, &action, nullptr);
 }
 
 StopOnSignals::~StopOnSignals() {

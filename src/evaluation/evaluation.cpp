@@ -73,6 +73,10 @@ ModelEvaluation evaluateModel(const std::string& name, const SupportModel& model
   std::vector<PairFeatures> features;
   for (const TrainingRow& r : table.rows) features.push_back(r.features);
   e.p = model.probabilities(features);
+  for (std::size_t r = 0; r < e.p.size(); ++r)
+    if (!(e.p[r] >= 0.0 && e.p[r] <= 1.0))
+      throw InputError(name, "", "model", "gave no probability (" + std::to_string(e.p[r]) + ") for row " +
+                                              std::to_string(r + 1) + " of the held-out data");
   for (std::size_t k = 0; k < sets.size(); ++k) {
     const HeldOutSet& s = sets[k];
     const int n = static_cast<int>(s.ids.size());

@@ -7,6 +7,7 @@
 #include <cstring>
 #include <limits>
 #include <numbers>
+#include <stdexcept>
 
 namespace unpile {
 
@@ -58,9 +59,11 @@ inline void expMinus(Lanes& x) {
 }  // namespace
 
 DbafCloud::DbafCloud(const Vec3List& cloud_W, double sigma) : sigma_(sigma), size_(cloud_W.size()) {
+  if (!(sigma > 0 && std::isfinite(sigma))) throw std::invalid_argument("DBAF: sigma must be a positive distance");
   if (cloud_W.empty()) return;
   double lo = cloud_W[0].x(), hi = lo;
   for (const Vec3& p : cloud_W) lo = std::min(lo, p.x()), hi = std::max(hi, p.x());
+  if (!std::isfinite(lo) || !std::isfinite(hi)) throw std::invalid_argument("DBAF: the cloud has a point that is not finite");
   x0_ = lo;
   slab_width_ = std::max(kSlabSigmas * sigma, (hi - lo) / (kMaxSlabs - 1));
   const int slabs = static_cast<int>((hi - lo) / slab_width_) + 1;

@@ -159,6 +159,8 @@ SupportModel SupportModel::fromBytes(const std::string& bytes, const std::string
     const nlohmann::json& f = header.at("features");
     features.sigma = f.at("sigma").get<double>();
     features.d = f.at("d").get<double>();
+    if (!(features.sigma > 0 && std::isfinite(features.sigma)) || !(features.d > 0 && std::isfinite(features.d)))
+      throw fail("features", "sigma and d must be positive distances");
     if (f.at("columns").get<std::vector<std::string>>() !=
         std::vector<std::string>(pairFeatureNames().begin(), pairFeatureNames().end()))
       throw fail("features", "feature columns differ from this unpile's");

@@ -128,6 +128,8 @@ TrainingTable readTrainingCsv(const std::string& path) {
     row.x = cells[3];
     row.y = cells[4];
     const FeatureOptions options{value(5), value(6)};
+    if (!(options.sigma > 0) || !(options.d > 0))
+      throw InputError(path, "", "sigma", where + "sigma and d must be positive distances");
     if (table.rows.empty()) table.options = options;
     else if (options.sigma != table.options.sigma || options.d != table.options.d)
       throw InputError(path, "", "sigma", where + "sigma and d differ from the first row's");

@@ -125,6 +125,10 @@ TEST_F(ModelFile, WrongOrCorruptFilesAreInputErrorsNamingTheFile) {
   std::string other = b;  // a gbdt payload announced as a random forest
   other.replace(other.find("\"learner\":\"gbdt\""), 16, "\"learner\":\"rf\"");
   EXPECT_NE(errorOf(other).find("corrupt model: not an OpenCV random forest model"), std::string::npos);
+  const std::size_t sigma_at = b.find("\"sigma\":");
+  std::string flat = b;  // a Gaussian of width 0 has no density (eq. 5.10)
+  flat.replace(sigma_at, b.find_first_of(",}", sigma_at) - sigma_at, "\"sigma\":0");
+  EXPECT_EQ(errorOf(flat), "bad.model: field 'features': sigma and d must be positive distances");
   std::string garbage = b;
   for (std::size_t k = header_end + 1; k < garbage.size(); ++k) garbage[k] = 'x';
   EXPECT_NE(errorOf(garbage).find("corrupt model"), std::string::npos);
