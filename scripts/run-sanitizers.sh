@@ -43,18 +43,23 @@ export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:abort_on_error=1:strict_stri
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 ctest --test-dir build-sanitize --output-on-failure -j"$jobs" --timeout 900 -E "$skip"
 
-# Fuzzing: each harness starts from its corpus and runs for a bounded time; a
-# crash, a leak, a sanitizer report or a failed check stops it with the input
-# saved in build-sanitize/artifacts/ (add it to the corpus once fixed).
+# Fuzzing: each harness starts from its corpus and runs for a bounded time, as
+# many at once as there are cores; a crash, a leak, a sanitizer report or a
+# failed check stops it with the input saved in build-sanitize/artifacts/ (add
+# it to the corpus once fixed).
 fuzz_seconds="${UNPILE_FUZZ_SECONDS:-30}"
 [ "$fuzz_seconds" -gt 0 ] || exit 0
 mkdir -p build-sanitize/artifacts
-for h in "${harnesses[@]}"; do
+fuzz_one() {
+  local h="$1" found status=0
   found="$(mktemp -d)"  # new inputs of this run; the committed corpus is only read
-  status=0
   build-sanitize/bin/fuzz_"$h" -max_total_time="$fuzz_seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
     -artifact_prefix=build-sanitize/artifacts/"$h"- "$found" tests/fuzz/corpus/"$h" > "$found.log" 2>&1 || status=$?
-  tail -n 12 "$found.log"
+  { echo "== fuzz_$h"; tail -n 12 "$found.log"; } | flock build-sanitize/artifacts -c cat  # one report at a time
   rm -rf "$found" "$found.log"
-  [ "$status" -eq 0 ] || { echo "run-sanitizers: fuzz_$h found a failure (build-sanitize/artifacts/)" >&2; exit 1; }
-done
+  [ "$status" -eq 0 ] || { echo "run-sanitizers: fuzz_$h found a failure (build-sanitize/artifacts/)" >&2; return 255; }
+}
+export -f fuzz_one
+export fuzz_seconds
+# xargs stops at the first harness that returns 255 and exits non-zero.
+printf '%s\n' "${harnesses[@]}" | xargs -P "$jobs" -I{} bash -c 'fuzz_one "$1"' _ {}

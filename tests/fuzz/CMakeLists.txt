@@ -13,11 +13,13 @@ set(unpile_fuzz_harnesses
 
 while(unpile_fuzz_harnesses)
   list(POP_FRONT unpile_fuzz_harnesses name library)
-  add_executable(fuzz_replay_${name} ${name}_fuzz.cpp replay_main.cpp)
+  add_library(fuzz_harness_${name} OBJECT ${name}_fuzz.cpp)  # compiled once for both programs
+  target_link_libraries(fuzz_harness_${name} PRIVATE ${library})
+  add_executable(fuzz_replay_${name} replay_main.cpp $<TARGET_OBJECTS:fuzz_harness_${name}>)
   target_link_libraries(fuzz_replay_${name} PRIVATE ${library})
   add_test(NAME fuzz.replay.${name} COMMAND fuzz_replay_${name} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name})
   if(UNPILE_BUILD_FUZZERS)
-    add_executable(fuzz_${name} ${name}_fuzz.cpp)
+    add_executable(fuzz_${name} $<TARGET_OBJECTS:fuzz_harness_${name}>)
     target_link_libraries(fuzz_${name} PRIVATE ${library})
     target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
   endif()
