@@ -90,7 +90,7 @@ namespace {
 std::optional<Contact> orderedContact(const ConvexPolyhedron& A, const Isometry3& X_WA, const ConvexPolyhedron& B,
                                       const Isometry3& X_WB, const ContactOptions& options) {
   const Penetration p = penetration(A, X_WA, B, X_WB, SatMode::kAllAxes);
-  if (-p.depth > options.tolerance) return std::nullopt;  // apart by more than the tolerance
+  if (-p.depth > options.touchingGap()) return std::nullopt;  // apart by more than the touching gap
   const Vec3& n = p.normal;  // from B towards A
   const auto [t1, t2] = planeBasis(n);
   // A's side facing B is its minimum along n; B's side facing A its maximum.
@@ -125,7 +125,7 @@ std::vector<Contact> contactsOfPairs(const Scene& scene, const ContactOptions& o
   std::vector<Aabb> boxes;
   for (const SceneObject& o : scene.objects) boxes.push_back(o.aabb());
   std::vector<Contact> contacts;
-  for (auto [a, b] : overlappingBoxPairs(boxes, 0.5 * options.tolerance)) {
+  for (auto [a, b] : overlappingBoxPairs(boxes, 0.5 * options.touchingGap())) {
     if (scene.objects[a].is_static && scene.objects[b].is_static) continue;
     if (!wanted(a, b)) continue;
     if (scene.objects[a].is_static) std::swap(a, b);  // the movable one is `a`, as in docs/format.md's example

@@ -42,8 +42,9 @@ namespace {
 
 // The automatic model's last step (SupportOptions::contact_band): the pile cannot
 // stand even with side friction, so the contacts of every pair with an object
-// that cannot stand are found again within the band. Kept only when the pile
-// then stands.
+// that cannot stand are found again within the band: pairs that far apart touch,
+// their faces still selected within the contact tolerance. Kept only when the
+// pile then stands.
 void tryContactBand(const Scene& scene, const AnalysisOptions& options, SceneAnalysis& a) {
   std::vector<char> failing(scene.objects.size(), 0);
   for (int u : a.support.unstable) failing[u] = 1;
@@ -51,7 +52,7 @@ void tryContactBand(const Scene& scene, const AnalysisOptions& options, SceneAna
   for (const Contact& c : a.contacts)
     if (!failing[c.a] && !failing[c.b]) contacts.push_back(c);
   ContactOptions band = options.contacts;
-  band.tolerance = options.support.contact_band;
+  band.band = options.support.contact_band;
   for (Contact& c : findContactsOf(scene, failing, band)) contacts.push_back(std::move(c));
   SupportOptions side = options.support;
   side.statics.side_friction = true;

@@ -276,6 +276,40 @@ TEST(Contacts, GapsWithinToleranceCount) {
   EXPECT_NEAR(findContacts(doc.scene, wide)[0].gap, 0.008, 1e-9);
 }
 
+// The contact band widens which pairs touch, not which vertices make a face: a
+// 0.4 x 0.3 x 0.2 box pitched 1 deg about y rests on its low bottom edge (x =
+// -0.2 before the tilt), the opposite bottom edge 0.4 sin 1 deg = 7.0 mm higher,
+// between the 5 mm tolerance and a 10 mm band. Lifted by 0, 3 and 7 mm its
+// contact is that edge: 2 points 0.3 apart, midway between the edge and the floor.
+TEST(Contacts, BandWidensTheGapButKeepsTheFeatures) {
+  const double tilt = kPi / 180, half_x = 0.2, half_z = 0.1;
+  const Quat pitch(Eigen::AngleAxisd(-tilt, Vec3::UnitY()));  // lowers the x = -0.2 edge
+  const double low = half_x * std::sin(tilt) + half_z * std::cos(tilt);  // centre above the low edge
+  ContactOptions band;
+  band.band = 0.01;
+  for (double lift : {0.0, 0.003, 0.007}) {
+    SCOPED_TRACE(lift);
+    const SceneDocument doc = scene({floorJson(), objectJson("box", boxShape(0.4, 0.3, 0.2), {0, 0, low + lift}, pitch)});
+    EXPECT_EQ(findContacts(doc.scene).empty(), lift > 0.005);  // the plain tolerance alone
+    const std::vector<Contact> contacts = findContacts(doc.scene, band);
+    ASSERT_EQ(contacts.size(), 1u);
+    const Contact& c = contacts[0];
+    EXPECT_EQ(c.type, ContactType::kEdgeFace);
+    EXPECT_NEAR((c.normal - Vec3::UnitZ()).norm(), 0.0, kTol);
+    EXPECT_NEAR(c.gap, lift, 1e-9);
+    ASSERT_EQ(c.points.size(), 2u) << str(c.points);
+    const double x = -half_x * std::cos(tilt) + half_z * std::sin(tilt);  // the low edge's x
+    EXPECT_TRUE(contains(c.points, {x, -0.15, 0.5 * lift})) << str(c.points);
+    EXPECT_TRUE(contains(c.points, {x, 0.15, 0.5 * lift})) << str(c.points);
+  }
+  // A wider tolerance, by contrast, takes the far edge into the face.
+  ContactOptions wide;
+  wide.tolerance = 0.01;
+  const SceneDocument doc = scene({floorJson(), objectJson("box", boxShape(0.4, 0.3, 0.2), {0, 0, low}, pitch)});
+  ASSERT_EQ(findContacts(doc.scene, wide).size(), 1u);
+  EXPECT_EQ(findContacts(doc.scene, wide)[0].type, ContactType::kFaceFace);
+}
+
 // ------------------------------------------------------------ round shapes
 
 // A lying 36-gon cylinder (r 0.2, length 0.6) rolled 90 deg about x has its axis

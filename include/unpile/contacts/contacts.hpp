@@ -9,6 +9,7 @@
 // Vertex-vertex and vertex-edge touches are unstable and ignored, as in the thesis.
 #include <unpile/scene/scene.hpp>
 
+#include <algorithm>
 #include <optional>
 #include <string>
 #include <vector>
@@ -22,6 +23,14 @@ struct ContactOptions {
   // Objects touch when their gap or penetration is at most this (m): physics-
   // settled and refined scenes are never exact.
   double tolerance = 0.005;
+  // Pairs apart by up to this gap (m) touch as well when it exceeds `tolerance`:
+  // the automatic friction model's contact band (SupportOptions::contact_band).
+  // It decides only which pairs touch; each side's face or feature is still its
+  // vertices within `tolerance` of its extreme plane, so that a box tilted onto
+  // an edge keeps an edge contact however wide the band.
+  double band = 0.0;
+  // The largest gap at which two objects touch.
+  double touchingGap() const { return std::max(tolerance, band); }
 };
 
 struct Contact {
