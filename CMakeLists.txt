@@ -171,6 +171,9 @@ unpile_module(learning
           src/learning/svm_learner.cpp src/learning/xgboost_learner.cpp ${UNPILE_DEFAULT_MODEL_CPP}
   PUBLIC unpile::io unpile::sensing
   PRIVATE ${OPENCV_ML_LIBRARY} ${OPENCV_CORE_LIBRARY} ${LIBSVM_LIBRARY} ${XGBOOST_LIBRARY})
+# The DBAF sums must give the same bits on every x86-64 build, -march=native (FMA)
+# included: the compiler may not fuse their multiply-adds (one rounding, not two).
+set_source_files_properties(src/learning/features.cpp PROPERTIES COMPILE_OPTIONS $<$<CXX_COMPILER_ID:GNU,Clang,AppleClang>:-ffp-contract=off>)
 target_include_directories(unpile_learning SYSTEM PRIVATE ${OPENCV_INCLUDE_DIR} ${LIBSVM_INCLUDE_DIR} ${XGBOOST_INCLUDE_DIR})
 install(FILES ${UNPILE_DEFAULT_MODEL} DESTINATION ${CMAKE_INSTALL_DATADIR}/unpile/models OPTIONAL)
 
