@@ -138,12 +138,13 @@ fs::path throughLinks(fs::path path) {
   throw std::runtime_error("cannot write " + path.string() + ": too many levels of symbolic links");
 }
 
-// writeText's temporary beside `target`: NAME.tmpPID, so that writers in two
-// processes never share one and a leftover names the process that left it.
-const std::string kTemporaryMark = ".tmp";
+// writeText's temporary beside `target`: .NAME.unpile-tmp.PID, hidden and marked
+// as unpile's, so that writers in two processes never share one, a leftover names
+// the process that left it, and no file of the user's is taken for one.
+const std::string kTemporaryMark = ".unpile-tmp.";
 
 fs::path temporaryOf(const fs::path& target) {
-  return target.string() + kTemporaryMark + std::to_string(::getpid());
+  return target.parent_path() / ("." + target.filename().string() + kTemporaryMark + std::to_string(::getpid()));
 }
 
 bool running(pid_t pid) { return ::kill(pid, 0) == 0 || errno == EPERM; }
@@ -155,8 +156,8 @@ void removeStale(const fs::path& folder, const std::string& of_file) {
   for (fs::directory_iterator it(folder, error), end; !error && it != end; it.increment(error)) {
     const std::string name = it->path().filename().string();
     const size_t mark = name.rfind(kTemporaryMark);
-    if (mark == std::string::npos || mark == 0) continue;
-    if (!of_file.empty() && (mark != of_file.size() || name.compare(0, mark, of_file) != 0)) continue;
+    if (name[0] != '.' || mark == std::string::npos || mark < 2) continue;
+    if (!of_file.empty() && name.compare(1, mark - 1, of_file) != 0) continue;
     const std::string digits = name.substr(mark + kTemporaryMark.size());
     if (digits.empty() || digits.size() > 9 || digits.find_first_not_of("0123456789") != std::string::npos) continue;
     const pid_t pid = static_cast<pid_t>(std::stol(digits));

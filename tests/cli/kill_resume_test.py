@@ -26,7 +26,7 @@ BINARY = os.environ.get("UNPILE_BINARY", str(Path(__file__).resolve().parents[2]
 PILES = ("--count", 6, "--objects", 14, "--container", "floor", "--seed", 11, "--threads", 2)
 ORACLE = ("--duration", 0.8, "--threads", 2)
 ONE_PILE = ("--runs", 3)  # the oracle of one pile: a majority of three runs, long enough to be stopped in
-TEMPORARY = re.compile(r"\.tmp\d+$")
+TEMPORARY = re.compile(r"(^|/)\.[^/]+\.unpile-tmp\.\d+$")  # writeText's .NAME.unpile-tmp.PID
 # (signal, seed of the kill time): two SIGINTs and three SIGKILLs per command, at
 # 18 %, 67 % and 24 %, 47 %, 58 % of the uninterrupted run's time.
 KILLS = [(signal.SIGINT, 1), (signal.SIGINT, 2), (signal.SIGKILL, 3), (signal.SIGKILL, 5), (signal.SIGKILL, 6)]
@@ -172,20 +172,23 @@ def test_temporaries_of_a_killed_writer_are_removed_those_of_a_running_one_kept(
     # beside whole outputs of an earlier run (so that nothing is simulated again).
     out = tmp_path / "data"
     shutil.copytree(reference["dir"] / "data", out)
-    stale = [out / f"index.json.tmp{dead_pid()}", out / f"box-000011.json.tmp{dead_pid()}"]
-    alive = out / f"box-000012.json.tmp{os.getpid()}"  # this test's own process is running
-    for f in [*stale, alive]:
+    stale = [out / f".index.json.unpile-tmp.{dead_pid()}", out / f".box-000011.json.unpile-tmp.{dead_pid()}"]
+    alive = out / f".box-000012.json.unpile-tmp.{os.getpid()}"  # this test's own process is running
+    users = out / f"foo.tmp{dead_pid()}"  # the user's own file, only named like an old temporary
+    for f in [*stale, alive, users]:
         f.write_text('{"half": ')
     run("generate", *PILES, "--out-dir", out, "--resume", cwd=tmp_path)
     assert not any(f.exists() for f in stale)
-    assert alive.exists()
+    assert alive.exists() and users.exists()
     alive.unlink()
+    users.unlink()
     assert files(out) == reference["data"]
 
     work = tmp_path / "agree"
     shutil.copytree(reference["dir"] / "oracles", work / "oracles")
-    stale = [work / "oracles" / f"box-000011.oracle.json.tmp{dead_pid()}", work / f"agree.json.tmp{dead_pid()}"]
-    kept = work / f"notes.txt.tmp{dead_pid()}"  # beside --out but not its temporary: not agree's to remove
+    stale = [work / "oracles" / f".box-000011.oracle.json.unpile-tmp.{dead_pid()}",
+             work / f".agree.json.unpile-tmp.{dead_pid()}"]
+    kept = work / f".notes.txt.unpile-tmp.{dead_pid()}"  # beside --out but not its temporary: not agree's to remove
     for f in [*stale, kept]:
         f.write_text("half")
     run("agree", reference["dir"] / "data" / "index.json", "--oracle-dir", "oracles", "--out", "agree.json", *ORACLE,

@@ -590,15 +590,18 @@ pid_t endedProcess() {
   return child;
 }
 
-// What a killed writer left (NAME.tmpPID of an ended process) is removed; the
-// temporaries of a running process, and other files, are kept.
+// What a killed writer left (.NAME.unpile-tmp.PID of an ended process) is removed;
+// the temporaries of a running process, and other files, are kept: a user's own
+// foo.tmp123 too, whatever process 123 was.
 TEST(SceneWriter, RemovesOnlyTheTemporariesOfEndedWriters) {
   namespace fs = std::filesystem;
   const fs::path dir = fs::temp_directory_path() / ("unpile_io_stale_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   const std::string dead = std::to_string(endedProcess()), alive = std::to_string(::getpid());
-  const std::vector<std::string> stale = {"a.json.tmp" + dead, "b.json.tmp" + dead};
-  const std::vector<std::string> kept = {"a.json", "a.json.tmp" + alive, "c.json.tmpx", ".tmp" + dead, "d.tmp"};
+  const std::vector<std::string> stale = {".a.json.unpile-tmp." + dead, ".b.json.unpile-tmp." + dead};
+  const std::vector<std::string> kept = {"a.json", ".a.json.unpile-tmp." + alive, ".c.json.unpile-tmp.x",
+                                         ".unpile-tmp." + dead, "a.json.unpile-tmp." + dead, "a.json.tmp" + dead,
+                                         "foo.tmp" + dead, "d.tmp"};
   for (const std::string& name : stale) writeText("half", (dir / name).string());
   for (const std::string& name : kept) writeText("kept", (dir / name).string());
   auto names = [&] {

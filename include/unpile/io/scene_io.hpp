@@ -66,7 +66,7 @@ void writeText(const std::string& text, const std::string& path);
 // writing the first, so a failure leaves none behind.
 void checkWritable(const std::string& path);
 // Removes what a killed writer left: the temporaries of writeJson/writeText
-// (NAME.tmpPID) whose process is gone, beside `path` (of that file only) or, for
+// (.NAME.unpile-tmp.PID) whose process is gone, beside `path` (of that file only) or, for
 // removeStaleTemporariesIn, of every file in `folder` (one that unpile owns: a
 // dataset or oracle folder). A temporary of a process still running is kept.
 void removeStaleTemporaries(const std::string& path);
