@@ -1,18 +1,12 @@
 // The evaluate report and its CSV tables (docs/format.md, "evaluate report").
+#include <unpile/core/decimal.hpp>
 #include <unpile/evaluation/evaluation.hpp>
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 
 namespace unpile {
 namespace {
-
-// The shortest decimal that reads back to the same double (as the dataset CSV writes them).
-std::string number(double v) {
-  char buffer[32];
-  return {buffer, std::to_chars(buffer, buffer + sizeof buffer, v).ptr};
-}
 
 std::vector<std::string> kindsOf(const std::vector<HeldOutSet>& sets) {
   std::vector<std::string> kinds = {"all"};
@@ -97,8 +91,8 @@ nlohmann::json binsOf(const std::vector<HeldOutSet>& sets, const ModelEvaluation
 }
 
 std::string mseColumns(const nlohmann::json& mse) {
-  return number(mse["model"].get<double>()) + "," + number(mse["random"].get<double>()) + "," +
-         number(mse["highest"].get<double>());
+  return shortestDecimal(mse["model"].get<double>()) + "," + shortestDecimal(mse["random"].get<double>()) + "," +
+         shortestDecimal(mse["highest"].get<double>());
 }
 
 }  // namespace
@@ -138,12 +132,14 @@ std::string summaryCsv(const nlohmann::json& report) {
       "average_entropy,mse_cost_model,mse_cost_random,mse_cost_highest\n";
   for (const nlohmann::json& m : report["models"])
     for (const nlohmann::json& k : m["by_kind"])
-      csv += m["name"].get<std::string>() + "," + m["learner"].get<std::string>() + "," + k["kind"].get<std::string>() +
-             "," + std::to_string(k["sets"].get<int>()) + "," + std::to_string(k["pairs"].get<int>()) + "," +
-             number(k["success_rate"].get<double>()) + "," + number(k["balanced_error_rate"].get<double>()) + "," +
-             number(k["roc"]["false_positive_rate"].get<double>()) + "," +
-             number(k["roc"]["true_positive_rate"].get<double>()) + "," + number(k["average_entropy"].get<double>()) +
-             "," + mseColumns(k["mse_cost"]) + "\n";
+      csv += m["name"].get<std::string>() + "," + m["learner"].get<std::string>() + "," +
+             k["kind"].get<std::string>() + "," + std::to_string(k["sets"].get<int>()) + "," +
+             std::to_string(k["pairs"].get<int>()) + "," +
+             shortestDecimal(k["success_rate"].get<double>()) + "," +
+             shortestDecimal(k["balanced_error_rate"].get<double>()) + "," +
+             shortestDecimal(k["roc"]["false_positive_rate"].get<double>()) + "," +
+             shortestDecimal(k["roc"]["true_positive_rate"].get<double>()) + "," +
+             shortestDecimal(k["average_entropy"].get<double>()) + "," + mseColumns(k["mse_cost"]) + "\n";
   return csv;
 }
 
@@ -152,8 +148,8 @@ std::string binsCsv(const nlohmann::json& report) {
   for (const nlohmann::json& m : report["models"])
     for (const nlohmann::json& b : m["bins"])
       csv += m["name"].get<std::string>() + "," + b["kind"].get<std::string>() + "," +
-             b["criterion"].get<std::string>() + "," + number(b["low"].get<double>()) + "," +
-             number(b["high"].get<double>()) + "," + std::to_string(b["sets"].get<int>()) + "," +
+             b["criterion"].get<std::string>() + "," + shortestDecimal(b["low"].get<double>()) + "," +
+             shortestDecimal(b["high"].get<double>()) + "," + std::to_string(b["sets"].get<int>()) + "," +
              mseColumns(b["mse_cost"]) + "\n";
   return csv;
 }
@@ -165,10 +161,12 @@ std::string setsCsv(const std::vector<HeldOutSet>& sets, const std::vector<Model
   for (const ModelEvaluation& m : models)
     for (std::size_t k = 0; k < sets.size(); ++k) {
       const SetOutcome& o = m.sets[k];
-      csv += m.name + "," + sets[k].pile + "," + sets[k].kind + "," + std::to_string(sets[k].set) + "," +
-             std::to_string(sets[k].ids.size()) + "," + number(o.entropy) + "," + number(o.balanced_error_rate) + "," +
-             number(o.success_rate) + "," + std::to_string(o.least_cost) + "," + std::to_string(o.model_cost) + "," +
-             std::to_string(o.random_cost) + "," + std::to_string(o.highest_cost) + "\n";
+      csv += m.name + "," + sets[k].pile + "," + sets[k].kind + "," +
+             std::to_string(sets[k].set) + "," + std::to_string(sets[k].ids.size()) + "," +
+             shortestDecimal(o.entropy) + "," + shortestDecimal(o.balanced_error_rate) + "," +
+             shortestDecimal(o.success_rate) + "," +
+             std::to_string(o.least_cost) + "," + std::to_string(o.model_cost) + "," + std::to_string(o.random_cost) +
+             "," + std::to_string(o.highest_cost) + "\n";
     }
   return csv;
 }
@@ -176,8 +174,8 @@ std::string setsCsv(const std::vector<HeldOutSet>& sets, const std::vector<Model
 std::string learningCurveCsv(const std::vector<LearningCurvePoint>& curve) {
   std::string csv = "fraction,piles,rows,success_rate,balanced_error_rate\n";
   for (const LearningCurvePoint& c : curve)
-    csv += number(c.fraction) + "," + std::to_string(c.piles) + "," + std::to_string(c.rows) + "," +
-           number(c.held_out.accuracy) + "," + number(c.held_out.balanced_error_rate) + "\n";
+    csv += shortestDecimal(c.fraction) + "," + std::to_string(c.piles) + "," + std::to_string(c.rows) + "," +
+           shortestDecimal(c.held_out.accuracy) + "," + shortestDecimal(c.held_out.balanced_error_rate) + "\n";
   return csv;
 }
 

@@ -1,3 +1,4 @@
+#include <unpile/core/decimal.hpp>
 #include <unpile/exchange/exchange.hpp>
 
 #include "text_format.hpp"
@@ -9,12 +10,12 @@
 namespace unpile {
 namespace {
 
-using exchange::number;
 using exchange::numbers;
 using exchange::xmlEscaped;
 
 std::string mjcfQuat(const Quat& q) {  // MJCF: w x y z
-  return number(q.w()) + " " + number(q.x()) + " " + number(q.y()) + " " + number(q.z());
+  return shortestDecimal(q.w()) + " " + shortestDecimal(q.x()) + " " + shortestDecimal(q.y()) + " " +
+         shortestDecimal(q.z());
 }
 
 std::string meshName(int object, int part) { return "mesh" + std::to_string(object) + "_" + std::to_string(part); }
@@ -61,8 +62,8 @@ std::string toMjcf(const Scene& scene, const std::string& model_name) {
       }
       world << " pos=\"" << numbers(X.translation()) << "\" quat=\"" << mjcfQuat(Quat(X.linear())) << "\"";
       if (!o.is_static)
-        world << " mass=\"" << number(exportedMass(o) * part.hull.volume() / o.shape.volume()) << "\"";
-      world << " friction=\"" << number(o.friction) << " 0.005 0.0001\" priority=\"" << priority.at(o.friction)
+        world << " mass=\"" << shortestDecimal(exportedMass(o) * part.hull.volume() / o.shape.volume()) << "\"";
+      world << " friction=\"" << shortestDecimal(o.friction) << " 0.005 0.0001\" priority=\"" << priority.at(o.friction)
             << "\"/>\n";
     }
     if (!o.is_static) world << "    </body>\n";

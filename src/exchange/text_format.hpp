@@ -1,19 +1,15 @@
 #pragma once
 // Numbers and names as the exported text formats write them.
+#include <unpile/core/decimal.hpp>
 #include <unpile/core/types.hpp>
 
-#include <charconv>
 #include <string>
 
 namespace unpile::exchange {
 
-// The shortest decimal that reads back to the same double.
-inline std::string number(double x) {
-  char buffer[32];
-  return {buffer, std::to_chars(buffer, buffer + sizeof buffer, x).ptr};
+inline std::string numbers(const Vec3& v) {
+  return shortestDecimal(v.x()) + " " + shortestDecimal(v.y()) + " " + shortestDecimal(v.z());
 }
-
-inline std::string numbers(const Vec3& v) { return number(v.x()) + " " + number(v.y()) + " " + number(v.z()); }
 
 // Text for an XML attribute value; control characters, which XML 1.0 cannot hold, become '_'.
 inline std::string xmlEscaped(const std::string& s) {

@@ -1,3 +1,4 @@
+#include <unpile/core/decimal.hpp>
 #include <unpile/exchange/exchange.hpp>
 #include <unpile/geometry/inertia.hpp>
 
@@ -8,7 +9,6 @@
 namespace unpile {
 namespace {
 
-using exchange::number;
 using exchange::numbers;
 using exchange::xmlEscaped;
 
@@ -40,10 +40,10 @@ UrdfExport toUrdf(const Scene& scene, const std::string& robot_name, const std::
       const Mat3 I = shapeInertia(o.shape, mass);
       Isometry3 X_OC = Isometry3::Identity();
       X_OC.translation() = o.shape.centroid();
-      links << "    <inertial>\n      " << origin(X_OC) << "\n      <mass value=\"" << number(mass) << "\"/>\n"
-            << "      <inertia ixx=\"" << number(I(0, 0)) << "\" ixy=\"" << number(I(0, 1)) << "\" ixz=\""
-            << number(I(0, 2)) << "\" iyy=\"" << number(I(1, 1)) << "\" iyz=\"" << number(I(1, 2)) << "\" izz=\""
-            << number(I(2, 2)) << "\"/>\n    </inertial>\n";
+      links << "    <inertial>\n      " << origin(X_OC) << "\n      <mass value=\"" << shortestDecimal(mass) << "\"/>\n"
+            << "      <inertia ixx=\"" << shortestDecimal(I(0, 0)) << "\" ixy=\"" << shortestDecimal(I(0, 1))
+            << "\" ixz=\"" << shortestDecimal(I(0, 2)) << "\" iyy=\"" << shortestDecimal(I(1, 1)) << "\" iyz=\""
+            << shortestDecimal(I(1, 2)) << "\" izz=\"" << shortestDecimal(I(2, 2)) << "\"/>\n    </inertial>\n";
     }
     const auto& parts = o.shape.parts();
     for (int k = 0; k < static_cast<int>(parts.size()); ++k) {

@@ -1,4 +1,5 @@
 // Incomplete detections, their pair rows, and the dataset CSV (thesis §5.5.1).
+#include <unpile/core/decimal.hpp>
 #include <unpile/core/error.hpp>
 #include <unpile/learning/training_set.hpp>
 
@@ -10,12 +11,6 @@
 
 namespace unpile {
 namespace {
-
-std::string number(double v) {
-  char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof(buffer), v);
-  return std::string(buffer, result.ptr);
-}
 
 std::vector<std::string> splitCsv(const std::string& line) {
   std::vector<std::string> cells;
@@ -91,8 +86,8 @@ std::string csvHeader() {
 
 std::string csvLine(const TrainingRow& row, const FeatureOptions& options) {
   std::string line = row.pile + "," + row.kind + "," + std::to_string(row.set) + "," + row.x + "," + row.y + "," +
-                     number(options.sigma) + "," + number(options.d) + ",";
-  for (double v : row.features) line += number(v) + ",";
+                     shortestDecimal(options.sigma) + "," + shortestDecimal(options.d) + ",";
+  for (double v : row.features) line += shortestDecimal(v) + ",";
   return line + std::to_string(row.label) + "\n";
 }
 
