@@ -50,12 +50,17 @@ int runEvaluate(const EvaluateArgs& a, const std::vector<const CLI::Option*>& cu
   const std::string report_file = (dir / "evaluate.json").string(), summary_file = (dir / "summary.csv").string(),
                     bins_file = (dir / "bins.csv").string(), sets_file = (dir / "sets.csv").string(),
                     curve_file = (dir / "learning_curve.csv").string();
-  if (std::filesystem::exists(dir)) {
-    if (!std::filesystem::is_directory(dir)) throw InputError(a.out_dir, "", "--out-dir", "is not a folder");
-    for (const std::string& file : {report_file, summary_file, bins_file, sets_file, curve_file})
-      checkWritable(file);
-  } else {
-    checkWritable(a.out_dir);  // its parent folder exists and may be written
+  if (std::filesystem::exists(dir) && !std::filesystem::is_directory(dir))
+    throw InputError(a.out_dir, "", "--out-dir", "is not a folder");
+  try {
+    if (std::filesystem::exists(dir)) {
+      for (const std::string& file : {report_file, summary_file, bins_file, sets_file, curve_file})
+        checkWritable(file);
+    } else {
+      checkWritable(a.out_dir);  // its parent folder exists and may be written
+    }
+  } catch (const std::runtime_error& e) {
+    throw InputError(a.out_dir, "", "--out-dir", e.what());
   }
 
   std::vector<ModelEvaluation> evaluations;
@@ -78,6 +83,7 @@ int runEvaluate(const EvaluateArgs& a, const std::vector<const CLI::Option*>& cu
   writeText(bins, bins_file);
   writeText(per_set, sets_file);
   if (training) writeText(learningCurveCsv(curve), curve_file);
+  else std::filesystem::remove(curve_file);  // an earlier run's curve is not this run's
   writeJson(report, report_file);
   std::cerr << "unpile evaluate: " << models.size() << " models on " << sets.size() << " sets of " << a.data
             << ", written to " << a.out_dir << "\n";

@@ -8,6 +8,15 @@
 namespace unpile {
 namespace {
 
+// A text cell as RFC 4180 writes it: quoted when it holds a comma, a quote or a
+// line end (a model path may), its quotes doubled.
+std::string csvField(const std::string& text) {
+  if (text.find_first_of(",\"\r\n") == std::string::npos) return text;
+  std::string quoted = "\"";
+  for (char c : text) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return quoted + "\"";
+}
+
 std::vector<std::string> kindsOf(const std::vector<HeldOutSet>& sets) {
   std::vector<std::string> kinds = {"all"};
   for (const HeldOutSet& s : sets)
@@ -132,8 +141,8 @@ std::string summaryCsv(const nlohmann::json& report) {
       "average_entropy,mse_cost_model,mse_cost_random,mse_cost_highest\n";
   for (const nlohmann::json& m : report["models"])
     for (const nlohmann::json& k : m["by_kind"])
-      csv += m["name"].get<std::string>() + "," + m["learner"].get<std::string>() + "," +
-             k["kind"].get<std::string>() + "," + std::to_string(k["sets"].get<int>()) + "," +
+      csv += csvField(m["name"].get<std::string>()) + "," + csvField(m["learner"].get<std::string>()) + "," +
+             csvField(k["kind"].get<std::string>()) + "," + std::to_string(k["sets"].get<int>()) + "," +
              std::to_string(k["pairs"].get<int>()) + "," +
              shortestDecimal(k["success_rate"].get<double>()) + "," +
              shortestDecimal(k["balanced_error_rate"].get<double>()) + "," +
@@ -147,8 +156,8 @@ std::string binsCsv(const nlohmann::json& report) {
   std::string csv = "model,kind,criterion,low,high,sets,mse_cost_model,mse_cost_random,mse_cost_highest\n";
   for (const nlohmann::json& m : report["models"])
     for (const nlohmann::json& b : m["bins"])
-      csv += m["name"].get<std::string>() + "," + b["kind"].get<std::string>() + "," +
-             b["criterion"].get<std::string>() + "," + shortestDecimal(b["low"].get<double>()) + "," +
+      csv += csvField(m["name"].get<std::string>()) + "," + csvField(b["kind"].get<std::string>()) + "," +
+             csvField(b["criterion"].get<std::string>()) + "," + shortestDecimal(b["low"].get<double>()) + "," +
              shortestDecimal(b["high"].get<double>()) + "," + std::to_string(b["sets"].get<int>()) + "," +
              mseColumns(b["mse_cost"]) + "\n";
   return csv;
@@ -161,7 +170,7 @@ std::string setsCsv(const std::vector<HeldOutSet>& sets, const std::vector<Model
   for (const ModelEvaluation& m : models)
     for (std::size_t k = 0; k < sets.size(); ++k) {
       const SetOutcome& o = m.sets[k];
-      csv += m.name + "," + sets[k].pile + "," + sets[k].kind + "," +
+      csv += csvField(m.name) + "," + csvField(sets[k].pile) + "," + csvField(sets[k].kind) + "," +
              std::to_string(sets[k].set) + "," + std::to_string(sets[k].ids.size()) + "," +
              shortestDecimal(o.entropy) + "," + shortestDecimal(o.balanced_error_rate) + "," +
              shortestDecimal(o.success_rate) + "," +

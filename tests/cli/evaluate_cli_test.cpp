@@ -17,6 +17,21 @@ std::vector<std::string> cells(const std::string& line) {
   return out;
 }
 
+// The cells of one RFC 4180 record: a quoted cell may hold commas, a doubled
+// quote is one quote.
+std::vector<std::string> rfc4180Cells(const std::string& line) {
+  std::vector<std::string> out(1);
+  bool quoted = false;
+  for (std::size_t k = 0; k < line.size(); ++k) {
+    const char c = line[k];
+    if (quoted && c == '"' && k + 1 < line.size() && line[k + 1] == '"') out.back() += line[++k];
+    else if (c == '"') quoted = !quoted;
+    else if (c == ',' && !quoted) out.emplace_back();
+    else out.back() += c;
+  }
+  return out;
+}
+
 class EvaluateCli : public Cli {
  protected:
   void SetUp() override {
@@ -133,6 +148,43 @@ TEST_F(EvaluateCli, BadInputExitsTwoAndWritesNothing) {
   EXPECT_NE(r.err.find("not every ordered pair"), std::string::npos) << r.err;
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1);
   EXPECT_FALSE(fs::exists(path("out")));
+  // An --out-dir that cannot be written: under a file, or one of its outputs a folder.
+  write("file.txt", "not a folder");
+  r = run("evaluate --data d.csv --model " + quote(kShippedModel) + " --out-dir file.txt/out");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err.rfind("file.txt/out: field '--out-dir': cannot write file.txt/out: no folder file.txt", 0), 0u)
+      << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1);
+  fs::create_directories(path("taken/summary.csv"));
+  r = run("evaluate --data d.csv --model " + quote(kShippedModel) + " --out-dir taken");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err, "taken: field '--out-dir': cannot write taken/summary.csv: it is a folder\n");
+  EXPECT_FALSE(fs::exists(path("taken/evaluate.json")));
+}
+
+// A model path with a comma and quotes is one quoted cell of every table; a run
+// without --curve-data leaves no learning curve of an earlier run behind.
+TEST_F(EvaluateCli, TablesQuoteTextCellsAndKeepOnlyThisRunsCurve) {
+  const std::string model = "my,\"odd\".model";
+  fs::copy_file(kShippedModel, path(model));
+  fs::create_directories(path("out"));
+  write("out/learning_curve.csv", "fraction,piles,rows,success_rate,balanced_error_rate\n1,4,48,0.9,0.1\n");
+  const Result r = run("evaluate --data d.csv --model " + quote(model) + " --out-dir out");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_FALSE(fs::exists(path("out/learning_curve.csv")));  // an earlier run's
+  EXPECT_TRUE(nlohmann::json::parse(slurp(path("out/evaluate.json")))["learning_curve"].is_null());
+  const std::map<std::string, std::size_t> columns = {{"summary.csv", 13}, {"bins.csv", 9}, {"sets.csv", 12}};
+  for (const auto& [file, count] : columns) {
+    const std::vector<std::string> table = lines(slurp(path("out/" + file)));
+    ASSERT_GT(table.size(), 1u) << file;
+    EXPECT_EQ(rfc4180Cells(table[0]).size(), count) << file;
+    for (std::size_t k = 1; k < table.size(); ++k) {
+      EXPECT_EQ(table[k].rfind("\"my,\"\"odd\"\".model\",", 0), 0u) << file << ": " << table[k];
+      const std::vector<std::string> c = rfc4180Cells(table[k]);
+      ASSERT_EQ(c.size(), count) << file << ": " << table[k];
+      EXPECT_EQ(c[0], model);
+    }
+  }
 }
 
 }  // namespace
