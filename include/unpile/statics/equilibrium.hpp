@@ -133,7 +133,6 @@ class EquilibriumSolver {
   bool componentCanStand(const std::vector<int>& bodies, const std::vector<char>& removed) const;
   std::optional<bool> regionalCanStand(const std::vector<int>& bodies, const std::vector<char>& removed) const;
   std::vector<int> solveLeastResidual(const std::vector<int>& free, const std::vector<char>& removed) const;
-  int warmSolve(const std::vector<int>& free, const std::vector<char>& removed, std::vector<int>* failing) const;
   std::optional<std::vector<int>> nearestFailures(const std::vector<int>& bodies,
                                                   const std::vector<char>& removed) const;
   int countedSolve(const Lp& lp, std::atomic<long>& counter, std::vector<double>* solution) const;
