@@ -130,8 +130,8 @@ unpile_module(worlds
 # Simulated range scans (thesis Table 3.1 sensors) by ray casting with Embree 3.
 unpile_module(sensing
   SOURCES src/sensing/sensor.cpp src/sensing/scan.cpp src/sensing/cloud_io.cpp src/sensing/cloud_fields.cpp
-          src/sensing/pcd_read.cpp src/sensing/ply_read.cpp src/sensing/lzf.cpp
-  PUBLIC unpile::scene
+          src/sensing/pcd_read.cpp src/sensing/ply_read.cpp src/sensing/lzf.cpp src/sensing/scene_cloud.cpp
+  PUBLIC unpile::io
   PRIVATE embree TBB::tbb)
 
 # JSON reports and text summaries of refinement, analysis, plans and scans (CLI and Python share them).
@@ -169,7 +169,7 @@ unpile_module(learning
   SOURCES src/learning/features.cpp src/learning/training_set.cpp src/learning/training.cpp
           src/learning/support_model.cpp src/learning/classifier.cpp src/learning/opencv_learners.cpp
           src/learning/svm_learner.cpp src/learning/xgboost_learner.cpp ${UNPILE_DEFAULT_MODEL_CPP}
-  PUBLIC unpile::io unpile::sensing
+  PUBLIC unpile::io
   PRIVATE ${OPENCV_ML_LIBRARY} ${OPENCV_CORE_LIBRARY} ${LIBSVM_LIBRARY} ${XGBOOST_LIBRARY})
 # The DBAF sums must give the same bits on every x86-64 build, -march=native (FMA)
 # included: the compiler may not fuse their multiply-adds (one rounding, not two).

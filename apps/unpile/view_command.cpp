@@ -5,7 +5,7 @@
 #include "view_data.hpp"
 
 #include <unpile/core/error.hpp>
-#include <unpile/learning/support_model.hpp>
+#include <unpile/sensing/scene_cloud.hpp>
 
 #include <algorithm>
 #include <memory>

@@ -8,6 +8,7 @@
 #include <unpile/core/error.hpp>
 #include <unpile/learning/support_model.hpp>
 #include <unpile/report/decide_report.hpp>
+#include <unpile/sensing/scene_cloud.hpp>
 
 #include <map>
 #include <memory>

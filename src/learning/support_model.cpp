@@ -1,5 +1,6 @@
 // SupportModel: the model file (docs/format.md, "Model file") and prediction.
 #include <unpile/core/error.hpp>
+#include <unpile/io/scene_io.hpp>
 #include <unpile/learning/support_model.hpp>
 
 #include "learning/classifier.hpp"
@@ -32,33 +33,6 @@ Learner learnerFromName(const std::string& name) {
   for (Learner l : {Learner::rf, Learner::svm, Learner::mlp, Learner::gbdt})
     if (name == learnerName(l)) return l;
   throw std::invalid_argument("unknown learner '" + name + "' (rf, svm, mlp or gbdt)");
-}
-
-Vec3List cloudInWorld(const SceneDocument& doc, const std::vector<LabelledPoint>& cloud) {
-  const Mat3 R_IS = doc.q_IS.toRotationMatrix();  // once, not a quaternion product per point
-  Vec3List points(cloud.size());
-  for (std::size_t k = 0; k < cloud.size(); ++k) points[k] = R_IS * Vec3(cloud[k].x, cloud[k].y, cloud[k].z);
-  return points;
-}
-
-std::optional<Vec3List> readSceneCloud(const SceneDocument& doc) {
-  const auto field = doc.json.find("cloud");
-  if (field == doc.json.end() || field->is_null()) return std::nullopt;
-  if (!field->is_string() || field->get<std::string>().empty())
-    throw InputError(doc.name, "", "cloud", "must be the path of a PCD or PLY file");
-  std::filesystem::path path = field->get<std::string>();
-  if (path.is_relative()) path = (sceneFolder(doc.name) / path).lexically_normal();
-  if (!std::filesystem::is_regular_file(path)) throw InputError(doc.name, "", "cloud", "no such file: " + path.string());
-  std::vector<LabelledPoint> points;
-  try {
-    points = readCloud(path.string()).points;
-  } catch (const std::exception& e) {
-    throw InputError(doc.name, "", "cloud", path.string() + ": " + e.what());
-  }
-  std::erase_if(points, [](const LabelledPoint& p) {
-    return !std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z);
-  });
-  return cloudInWorld(doc, points);
 }
 
 FeatureScaling FeatureScaling::fit(const std::vector<PairFeatures>& rows) {

@@ -172,17 +172,3 @@ TEST(ShippedModel, PredictsEveryOrderedPairOfTheDetectedObjects) {
 
 }  // namespace
 }  // namespace unpile
-
-namespace unpile {
-namespace {
-
-TEST(CloudInWorld, TheFilesUpBecomesPlusZ) {
-  const SceneDocument doc = readScene(std::string(UNPILE_TEST_DATA) + "/io/yup_scene.json");
-  const Vec3List points = cloudInWorld(doc, {{0.0f, 2.0f, 0.0f, 3}, {1.0f, 0.0f, 0.0f, 0}});
-  EXPECT_TRUE(points[0].isApprox(Vec3(0, 0, 2), 1e-12));         // the file's y (up) is our z
-  EXPECT_NEAR(points[1].norm(), 1.0, 1e-12);                     // a rotation
-  EXPECT_NEAR(points[1].z(), 0.0, 1e-12);                        // horizontal stays horizontal
-}
-
-}  // namespace
-}  // namespace unpile

@@ -3,15 +3,12 @@
 // classifier trained on pair features (features.hpp) and saved as a model file
 // (docs/format.md, "Model file"): one JSON header line naming the learner and
 // the feature options, then the learner's own serialised model.
-#include <unpile/io/scene_io.hpp>
 #include <unpile/learning/features.hpp>
-#include <unpile/sensing/cloud_io.hpp>
 
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
 #include <memory>
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -28,15 +25,6 @@ enum class Learner { rf, svm, mlp, gbdt };
 const char* learnerName(Learner learner);
 // "rf", "svm", "mlp", "gbdt"; throws std::invalid_argument otherwise.
 Learner learnerFromName(const std::string& name);
-
-// The points of a cloud file (in the scene file's frame) in the internal z-up frame.
-Vec3List cloudInWorld(const SceneDocument& doc, const std::vector<LabelledPoint>& cloud);
-
-// The scan that the scene's "cloud" field names (relative to sceneFolder), in the
-// internal z-up frame, without an organized cloud's rays that had no return;
-// nullopt when the scene names no cloud. A missing or unreadable file is an
-// InputError naming the scene and the field.
-std::optional<Vec3List> readSceneCloud(const SceneDocument& doc);
 
 // Standardisation of the features learned from the training rows: x' = (x - mean) / scale.
 struct FeatureScaling {
@@ -71,7 +59,7 @@ class SupportModel {
   // P(SUPP(X, Y)) of each feature vector (unscaled, as pairFeatures gives them).
   std::vector<double> probabilities(const std::vector<PairFeatures>& rows) const;
   // Every ordered pair of the movable objects of `detected`; cloud_W is the
-  // scan in the internal z-up frame (cloudInWorld).
+  // scan in the internal z-up frame (cloudInWorld, sensing/scene_cloud.hpp).
   SupportProbabilities predict(const Scene& detected, const Vec3List& cloud_W,
                                const FeatureOptions& options) const;
   SupportProbabilities predict(const Scene& detected, const Vec3List& cloud_W) const {

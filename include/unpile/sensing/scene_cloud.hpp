@@ -1,0 +1,21 @@
+#pragma once
+// The point cloud a scene file names (its "cloud" field, docs/format.md), in the
+// internal z-up frame: what decide reads for the pair features and view draws.
+#include <unpile/io/scene_io.hpp>
+#include <unpile/sensing/cloud_io.hpp>
+
+#include <optional>
+#include <vector>
+
+namespace unpile {
+
+// The points of a cloud file (in the scene file's frame) in the internal z-up frame.
+Vec3List cloudInWorld(const SceneDocument& doc, const std::vector<LabelledPoint>& cloud);
+
+// The scan that the scene's "cloud" field names (relative to sceneFolder), in the
+// internal z-up frame, without an organized cloud's rays that had no return;
+// nullopt when the scene names no cloud. A missing or unreadable file is an
+// InputError naming the scene and the field.
+std::optional<Vec3List> readSceneCloud(const SceneDocument& doc);
+
+}  // namespace unpile
