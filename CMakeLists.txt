@@ -59,6 +59,8 @@ find_library(LIBSVM_LIBRARY svm REQUIRED)
 # (Debian's xgboost CMake file also wants the xgboost program: the library alone is found.)
 find_path(XGBOOST_INCLUDE_DIR xgboost/c_api.h REQUIRED)
 find_library(XGBOOST_LIBRARY xgboost REQUIRED)
+# XGBoost's OpenMP runtime, whose thread count loading a model has to set (xgboost_learner.cpp).
+find_package(OpenMP REQUIRED COMPONENTS CXX)
 
 # One target per module: core <- geometry <- scene <- {io, refine, contacts};
 # contacts <- statics <- decision; core <- worlds; {learning, worlds} <- evaluation.
@@ -73,6 +75,27 @@ function(unpile_module name)
                                             PRIVATE ${PROJECT_SOURCE_DIR}/src)
   target_link_libraries(unpile_${name} PUBLIC ${M_PUBLIC} PRIVATE ${M_PRIVATE})
   install(TARGETS unpile_${name} EXPORT unpileTargets)
+endfunction()
+
+# Third-party backends that most commands never use are plugins, loaded when
+# first used (src/io/backend_plugin.hpp): linked into every program, their
+# libraries cost each start ~15 ms CPU of mapping and relocation (docs/benchmarks.md,
+# "unpile decide end to end"). A plugin is a part of its module, not a target of
+# its own for users: it is built into <build>/<libdir>/unpile, installed into
+# <prefix>/<libdir>/unpile, and holds no unpile code but its own sources.
+set(UNPILE_PLUGIN_SUBDIR ${CMAKE_INSTALL_LIBDIR}/unpile)
+function(unpile_plugin module name)
+  cmake_parse_arguments(P "" "" "SOURCES;PRIVATE" ${ARGN})
+  set(target unpile_${name}_plugin)
+  add_library(${target} MODULE ${P_SOURCES})
+  set_target_properties(${target} PROPERTIES PREFIX "" OUTPUT_NAME unpile_${name}
+                        LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/${UNPILE_PLUGIN_SUBDIR}
+                        CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/src)
+  target_link_libraries(${target} PRIVATE Eigen3::Eigen nlohmann_json::nlohmann_json ${P_PRIVATE})
+  target_link_options(${target} PRIVATE LINKER:--no-undefined)  # nothing wanted from the program
+  install(TARGETS ${target} LIBRARY DESTINATION ${UNPILE_PLUGIN_SUBDIR})
+  add_dependencies(unpile_${module} ${target})  # whatever links the module gets its plugin built
 endfunction()
 
 add_library(unpile_core INTERFACE)
@@ -98,9 +121,13 @@ unpile_module(scene
 find_package(assimp REQUIRED)
 unpile_module(io
   SOURCES src/io/scene_reader.cpp src/io/scene_writer.cpp src/io/json_fields.cpp src/io/field_typos.cpp
-          src/io/mesh_file.cpp
+          src/io/mesh_file.cpp src/io/backend_plugin.cpp
   PUBLIC unpile::scene nlohmann_json::nlohmann_json
-  PRIVATE assimp::assimp)
+  PRIVATE ${CMAKE_DL_LIBS})
+target_compile_definitions(unpile_io PRIVATE UNPILE_PLUGIN_SUBDIR="${UNPILE_PLUGIN_SUBDIR}"
+                           UNPILE_PLUGIN_BUILD_DIR="${PROJECT_BINARY_DIR}/${UNPILE_PLUGIN_SUBDIR}"
+                           UNPILE_PLUGIN_INSTALL_DIR="${CMAKE_INSTALL_FULL_LIBDIR}/unpile")
+unpile_plugin(io assimp SOURCES src/io/assimp_mesh_reader.cpp PRIVATE assimp::assimp)
 
 unpile_module(refine
   SOURCES src/refine/refine.cpp src/refine/search_state.cpp src/refine/astar.cpp src/refine/dls.cpp
@@ -167,11 +194,16 @@ add_custom_command(OUTPUT ${UNPILE_DEFAULT_MODEL_CPP}
   COMMENT "Embedding data/models/default.model")
 unpile_module(learning
   SOURCES src/learning/features.cpp src/learning/training_set.cpp src/learning/training.cpp
-          src/learning/support_model.cpp src/learning/classifier.cpp src/learning/opencv_learners.cpp
-          src/learning/svm_learner.cpp src/learning/xgboost_learner.cpp ${UNPILE_DEFAULT_MODEL_CPP}
+          src/learning/support_model.cpp src/learning/classifier.cpp src/learning/xgboost_learner.cpp
+          ${UNPILE_DEFAULT_MODEL_CPP}
   PUBLIC unpile::io unpile::sensing
-  PRIVATE ${OPENCV_ML_LIBRARY} ${OPENCV_CORE_LIBRARY} ${LIBSVM_LIBRARY} ${XGBOOST_LIBRARY})
-target_include_directories(unpile_learning SYSTEM PRIVATE ${OPENCV_INCLUDE_DIR} ${LIBSVM_INCLUDE_DIR} ${XGBOOST_INCLUDE_DIR})
+  PRIVATE ${XGBOOST_LIBRARY} ${OpenMP_CXX_LIBRARIES})
+target_include_directories(unpile_learning SYSTEM PRIVATE ${XGBOOST_INCLUDE_DIR} ${OpenMP_CXX_INCLUDE_DIRS})
+# The shipped model is XGBoost's; the other learners are a plugin.
+unpile_plugin(learning learners
+  SOURCES src/learning/learners_plugin.cpp src/learning/opencv_learners.cpp src/learning/svm_learner.cpp
+  PRIVATE ${OPENCV_ML_LIBRARY} ${OPENCV_CORE_LIBRARY} ${LIBSVM_LIBRARY})
+target_include_directories(unpile_learners_plugin SYSTEM PRIVATE ${OPENCV_INCLUDE_DIR} ${LIBSVM_INCLUDE_DIR})
 install(FILES ${UNPILE_DEFAULT_MODEL} DESTINATION ${CMAKE_INSTALL_DATADIR}/unpile/models OPTIONAL)
 
 # `unpile evaluate`: classifiers and their decision makers on held-out piles (thesis §5.5.4).

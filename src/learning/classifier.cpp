@@ -1,9 +1,20 @@
 // Dispatch from Learner to the library wrappers; the grids searched by `unpile learn`.
 #include "learning/classifier.hpp"
 
+#include "io/backend_plugin.hpp"
+
 #include <stdexcept>
 
 namespace unpile {
+namespace {
+
+const PluginLearners& pluginLearners() {
+  using Entry = const PluginLearners*();
+  static const PluginLearners& learners = *reinterpret_cast<Entry*>(backendEntry("learners", "unpileLearners"))();
+  return learners;
+}
+
+}  // namespace
 
 std::vector<nlohmann::json> hyperGrid(Learner learner) {
   switch (learner) {
@@ -26,9 +37,9 @@ std::unique_ptr<Classifier> trainClassifier(Learner learner, const nlohmann::jso
                                             const std::vector<PairFeatures>& rows, const std::vector<int>& labels,
                                             std::uint64_t seed) {
   switch (learner) {
-    case Learner::rf: return trainForest(params, rows, labels, seed);
-    case Learner::svm: return trainSvm(params, rows, labels, seed);
-    case Learner::mlp: return trainPerceptron(params, rows, labels, seed);
+    case Learner::rf: return pluginLearners().trainForest(params, rows, labels, seed);
+    case Learner::svm: return pluginLearners().trainSvm(params, rows, labels, seed);
+    case Learner::mlp: return pluginLearners().trainPerceptron(params, rows, labels, seed);
     case Learner::gbdt: return trainBoosted(params, rows, labels, seed);
   }
   throw std::logic_error("unknown learner");
@@ -36,9 +47,9 @@ std::unique_ptr<Classifier> trainClassifier(Learner learner, const nlohmann::jso
 
 std::unique_ptr<Classifier> deserialiseClassifier(Learner learner, const std::string& payload) {
   switch (learner) {
-    case Learner::rf: return loadForest(payload);
-    case Learner::svm: return loadSvm(payload);
-    case Learner::mlp: return loadPerceptron(payload);
+    case Learner::rf: return pluginLearners().loadForest(payload);
+    case Learner::svm: return pluginLearners().loadSvm(payload);
+    case Learner::mlp: return pluginLearners().loadPerceptron(payload);
     case Learner::gbdt: return loadBoosted(payload);
   }
   throw std::logic_error("unknown learner");

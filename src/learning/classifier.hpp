@@ -33,18 +33,19 @@ std::unique_ptr<Classifier> trainClassifier(Learner learner, const nlohmann::jso
 // Throws std::runtime_error when the payload is not a model of that learner.
 std::unique_ptr<Classifier> deserialiseClassifier(Learner learner, const std::string& payload);
 
-// Per learner (one file each).
-std::unique_ptr<Classifier> trainForest(const nlohmann::json& params, const std::vector<PairFeatures>& rows,
-                                        const std::vector<int>& labels, std::uint64_t seed);
-std::unique_ptr<Classifier> trainPerceptron(const nlohmann::json& params, const std::vector<PairFeatures>& rows,
-                                            const std::vector<int>& labels, std::uint64_t seed);
-std::unique_ptr<Classifier> trainSvm(const nlohmann::json& params, const std::vector<PairFeatures>& rows,
-                                     const std::vector<int>& labels, std::uint64_t seed);
-std::unique_ptr<Classifier> trainBoosted(const nlohmann::json& params, const std::vector<PairFeatures>& rows,
-                                         const std::vector<int>& labels, std::uint64_t seed);
-std::unique_ptr<Classifier> loadForest(const std::string& payload);
-std::unique_ptr<Classifier> loadPerceptron(const std::string& payload);
-std::unique_ptr<Classifier> loadSvm(const std::string& payload);
-std::unique_ptr<Classifier> loadBoosted(const std::string& payload);
+// Per learner (one file each). OpenCV's and libsvm's are in the learners plugin
+// (unpile_learners.so, see io/backend_plugin.hpp): the shipped model is XGBoost's,
+// so `decide` does not load them.
+using TrainFunction = std::unique_ptr<Classifier>(const nlohmann::json& params, const std::vector<PairFeatures>& rows,
+                                                  const std::vector<int>& labels, std::uint64_t seed);
+using LoadFunction = std::unique_ptr<Classifier>(const std::string& payload);
+TrainFunction trainForest, trainPerceptron, trainSvm, trainBoosted;
+LoadFunction loadForest, loadPerceptron, loadSvm, loadBoosted;
+
+// What the learners plugin hands out (learners_plugin.cpp).
+struct PluginLearners {
+  TrainFunction *trainForest, *trainPerceptron, *trainSvm;
+  LoadFunction *loadForest, *loadPerceptron, *loadSvm;
+};
 
 }  // namespace unpile

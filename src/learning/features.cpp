@@ -67,12 +67,10 @@ DbafCloud::DbafCloud(const Vec3List& cloud_W, double sigma) : sigma_(sigma), siz
   x0_ = lo;
   slab_width_ = std::max(kSlabSigmas * sigma, (hi - lo) / (kMaxSlabs - 1));
   const int slabs = static_cast<int>((hi - lo) / slab_width_) + 1;
-  std::vector<int> slab_of(cloud_W.size());
+  // Computed twice rather than kept: a list of 300k slab numbers is 300 fresh pages.
+  const auto slab_of = [&](const Vec3& p) { return std::min(static_cast<int>((p.x() - lo) / slab_width_), slabs - 1); };
   std::vector<std::size_t> count(slabs, 0);
-  for (std::size_t k = 0; k < cloud_W.size(); ++k) {
-    slab_of[k] = std::min(static_cast<int>((cloud_W[k].x() - lo) / slab_width_), slabs - 1);
-    ++count[slab_of[k]];
-  }
+  for (const Vec3& p : cloud_W) ++count[slab_of(p)];
   // Each slab starts on a multiple of 4 and is padded with far points: whole lanes only.
   slab_start_.assign(slabs + 1, 0);
   for (int b = 0; b < slabs; ++b) slab_start_[b + 1] = slab_start_[b] + (count[b] + 3) / 4 * 4;
@@ -81,7 +79,7 @@ DbafCloud::DbafCloud(const Vec3List& cloud_W, double sigma) : sigma_(sigma), siz
   z_.assign(slab_start_.back(), kFarAway);
   std::vector<std::size_t> next(slab_start_.begin(), slab_start_.end() - 1);
   for (std::size_t k = 0; k < cloud_W.size(); ++k) {  // cloud order within a slab
-    const std::size_t at = next[slab_of[k]]++;
+    const std::size_t at = next[slab_of(cloud_W[k])]++;
     x_[at] = cloud_W[k].x();
     y_[at] = cloud_W[k].y();
     z_[at] = cloud_W[k].z();

@@ -2,6 +2,7 @@
 // P(label = 1)). One thread and a fixed seed make a training reproducible.
 #include "learning/classifier.hpp"
 
+#include <omp.h>
 #include <xgboost/c_api.h>
 
 #include <limits>
@@ -14,6 +15,20 @@ namespace {
 void check(int status) {
   if (status != 0) throw std::runtime_error(std::string("XGBoost: ") + XGBGetLastError());
 }
+
+// XGBoost (1.6) loads the trees in a parallel loop of OpenMP's default thread
+// count, whatever "nthread" says: once started, the idle workers spun on the CPU
+// through the rest of `decide` (15 ms of its 115). So the loop gets one thread.
+class OneOpenMpThread {
+ public:
+  OneOpenMpThread() : threads_(omp_get_max_threads()) { omp_set_num_threads(1); }
+  ~OneOpenMpThread() { omp_set_num_threads(threads_); }
+  OneOpenMpThread(const OneOpenMpThread&) = delete;
+  OneOpenMpThread& operator=(const OneOpenMpThread&) = delete;
+
+ private:
+  int threads_;
+};
 
 class Matrix {
  public:
@@ -95,6 +110,7 @@ std::unique_ptr<Classifier> trainBoosted(const nlohmann::json& params, const std
 std::unique_ptr<Classifier> loadBoosted(const std::string& payload) {
   auto booster = std::make_unique<Booster>(nullptr, 0);
   try {
+    const OneOpenMpThread one;
     check(XGBoosterLoadModelFromBuffer(booster->handle(), payload.data(), payload.size()));
     booster->set("nthread", "1");
   } catch (const std::runtime_error&) {

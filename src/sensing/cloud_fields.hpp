@@ -33,7 +33,7 @@ Columns findColumns(const std::vector<Field>& fields, const std::string& where);
 // The point from the first value of each field.
 LabelledPoint makePoint(const std::vector<double>& values, const Columns& c);
 
-Cloud decodePcd(const std::string& bytes);
-Cloud decodePly(const std::string& bytes);
+Cloud decodePcd(std::string_view bytes);
+Cloud decodePly(std::string_view bytes);
 
 }  // namespace unpile::cloud

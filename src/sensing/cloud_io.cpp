@@ -8,15 +8,47 @@
 #include <cctype>
 #include <charconv>
 #include <cstring>
-#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <stdexcept>
+
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 namespace unpile {
 namespace {
 
 static_assert(std::endian::native == std::endian::little, "binary clouds are written little endian");
+
+// A regular file's bytes mapped read-only for reading it once; not mapped()
+// when the file cannot be mapped (not a regular file, empty, ...).
+class MappedFile {
+ public:
+  explicit MappedFile(const std::string& path) {
+    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0) return;
+    struct stat status {};
+    if (::fstat(fd, &status) == 0 && S_ISREG(status.st_mode) && status.st_size > 0) {
+      size_ = static_cast<std::size_t>(status.st_size);
+      data_ = ::mmap(nullptr, size_, PROT_READ, MAP_PRIVATE, fd, 0);
+      if (data_ == MAP_FAILED) data_ = nullptr;
+    }
+    ::close(fd);
+  }
+  ~MappedFile() {
+    if (data_) ::munmap(data_, size_);
+  }
+  MappedFile(const MappedFile&) = delete;
+  MappedFile& operator=(const MappedFile&) = delete;
+  bool mapped() const { return data_ != nullptr; }
+  std::string_view bytes() const { return {static_cast<const char*>(data_), size_}; }
+
+ private:
+  void* data_ = nullptr;
+  std::size_t size_ = 0;
+};
 
 std::string lower(std::string s) {
   for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
@@ -133,7 +165,7 @@ std::string encodeCloud(const std::vector<LabelledPoint>& points, CloudFormat fo
   return out;
 }
 
-Cloud decodeCloud(const std::string& bytes, CloudFormat format) {
+Cloud decodeCloud(std::string_view bytes, CloudFormat format) {
   try {
     return format == CloudFormat::pcd ? cloud::decodePcd(bytes) : cloud::decodePly(bytes);
   } catch (const std::runtime_error& e) {
@@ -142,13 +174,13 @@ Cloud decodeCloud(const std::string& bytes, CloudFormat format) {
 }
 
 Cloud readCloud(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
+  // Mapped, not copied: the kernel hands over the page cache's pages, where a
+  // copy of a 300k-point cloud cost `decide` 1200 fresh pages (page faults are
+  // dear in virtual machines) and the copy itself.
+  if (const MappedFile mapped(path); mapped.mapped()) return decodeCloud(mapped.bytes(), cloudFormatFromPath(path));
+  std::ifstream in(path, std::ios::binary);  // a pipe, or an empty file: read in pieces
   if (!in) throw std::runtime_error("point cloud: cannot open " + path);
-  // Into one buffer of the file's size: through a growing ostringstream and its
-  // copy, a 300k-point cloud cost `decide` about 40 ms of copies and page faults.
   std::string bytes;
-  std::error_code unknown_size;
-  if (const auto size = std::filesystem::file_size(path, unknown_size); !unknown_size) bytes.reserve(size);
   std::array<char, 1 << 16> chunk;
   while (in.read(chunk.data(), chunk.size()) || in.gcount() > 0) bytes.append(chunk.data(), in.gcount());
   return decodeCloud(bytes, cloudFormatFromPath(path));

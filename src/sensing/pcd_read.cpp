@@ -93,7 +93,7 @@ std::vector<LabelledPoint> asciiRows(const std::string& text, const std::vector<
 
 // binary_compressed: uint32 compressed size, uint32 size, then LZF of every
 // point's first field, every point's second field, ...
-std::string uncompressedRows(const std::string& bytes, std::size_t pos, const std::vector<Field>& fields,
+std::string uncompressedRows(std::string_view bytes, std::size_t pos, const std::vector<Field>& fields,
                              std::size_t n) {
   if (bytes.size() < pos + 8) bad("PCD binary_compressed data ends before its sizes");
   std::uint32_t packed = 0, unpacked = 0;
@@ -117,13 +117,13 @@ std::string uncompressedRows(const std::string& bytes, std::size_t pos, const st
 }
 
 // The header lines up to DATA; `pos` is left at the first data byte.
-PcdHeader readHeader(const std::string& bytes, std::size_t& pos) {
+PcdHeader readHeader(std::string_view bytes, std::size_t& pos) {
   PcdHeader h;
   std::vector<std::string> counts;
   while (pos < bytes.size()) {
     const std::size_t eol = bytes.find('\n', pos);
     if (eol == std::string::npos) bad("PCD header without DATA");
-    std::istringstream line(bytes.substr(pos, eol - pos));
+    std::istringstream line(std::string(bytes.substr(pos, eol - pos)));
     pos = eol + 1;
     std::string key;
     if (!(line >> key) || key[0] == '#') continue;
@@ -168,7 +168,7 @@ PcdHeader readHeader(const std::string& bytes, std::size_t& pos) {
 
 }  // namespace
 
-Cloud decodePcd(const std::string& bytes) {
+Cloud decodePcd(std::string_view bytes) {
   std::size_t pos = 0;
   PcdHeader h = readHeader(bytes, pos);
   for (const Field& f : h.fields) checkType(f, "PCD");
@@ -185,7 +185,7 @@ Cloud decodePcd(const std::string& bytes) {
     cloud.header.height = h.height;
   }
   if (h.data == "ascii") {
-    cloud.points = asciiRows(bytes.substr(pos), h.fields, columns, n);
+    cloud.points = asciiRows(std::string(bytes.substr(pos)), h.fields, columns, n);
   } else if (h.data == "binary") {
     if ((bytes.size() - pos) / row < n) bad("PCD binary data holds fewer than POINTS " + std::to_string(n) + " points");
     cloud.points = binaryRows(bytes.data() + pos, h.fields, columns, n);

@@ -40,9 +40,9 @@ Field plyType(const std::string& type, const std::string& name) {
 // The data after end_header, one value at a time.
 class Values {
  public:
-  Values(const std::string& bytes, std::size_t pos, const std::string& format)
+  Values(std::string_view bytes, std::size_t pos, const std::string& format)
       : bytes_(bytes), pos_(pos), binary_(format != "ascii"), swap_(format == "binary_big_endian"),
-        text_(binary_ ? std::string() : bytes.substr(pos)) {}
+        text_(binary_ ? std::string() : std::string(bytes.substr(pos))) {}
 
   double next(const Field& f, const std::string& element) {
     if (binary_) {
@@ -58,7 +58,7 @@ class Values {
   }
 
  private:
-  const std::string& bytes_;
+  std::string_view bytes_;
   std::size_t pos_;
   bool binary_, swap_;
   std::istringstream text_;
@@ -72,7 +72,7 @@ constexpr std::array<const char*, 14> kCamera = {"view_px", "view_py", "view_pz"
 
 }  // namespace
 
-Cloud decodePly(const std::string& bytes) {
+Cloud decodePly(std::string_view bytes) {
   if (bytes.rfind("ply", 0) != 0) bad("not a PLY file (no 'ply' first line)");
   std::size_t pos = 0;
   std::string format;
@@ -82,7 +82,7 @@ Cloud decodePly(const std::string& bytes) {
   for (;;) {
     const std::size_t eol = bytes.find('\n', pos);
     if (eol == std::string::npos) bad("PLY header without end_header");
-    std::istringstream line(bytes.substr(pos, eol - pos));
+    std::istringstream line(std::string(bytes.substr(pos, eol - pos)));
     pos = eol + 1;
     std::string key;
     if (!(line >> key)) continue;

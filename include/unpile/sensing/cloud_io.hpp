@@ -13,6 +13,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace unpile {
@@ -53,7 +54,7 @@ std::string encodeCloud(const std::vector<LabelledPoint>& points, CloudFormat fo
                         const CloudHeader& header = {});
 
 // Throws std::runtime_error saying what is wrong with the file.
-Cloud decodeCloud(const std::string& bytes, CloudFormat format);
+Cloud decodeCloud(std::string_view bytes, CloudFormat format);
 Cloud readCloud(const std::string& path);
 
 }  // namespace unpile
