@@ -27,15 +27,19 @@ struct DecideArgs {
   AnalysisFlags analysis;
 };
 
-Vec3List sceneCloud(const SceneDocument& doc) {
-  std::optional<Vec3List> cloud_W = readSceneCloud(doc);
-  if (!cloud_W)
+// The scan's points as its file holds them: `decide` bins them straight into
+// the DBAF cloud, with no copy of them in the internal frame (docs/benchmarks.md).
+std::vector<LabelledPoint> sceneScan(const SceneDocument& doc) {
+  std::optional<std::vector<LabelledPoint>> scan = readSceneScan(doc);
+  if (!scan)
     throw InputError(doc.name, "", "cloud",
                      "decide needs the scan of the detected objects (unpile scan --scene-out sets the field), "
                      "or --probabilities FILE, or --complete when every object of the pile is in the scene");
+  const Mat3 R_IS = doc.q_IS.toRotationMatrix();
   for (int i : doc.scene.movableObjects()) {
     const Aabb box = doc.scene.objects[i].aabb();
-    const bool seen = std::any_of(cloud_W->begin(), cloud_W->end(), [&](const Vec3& p) {
+    const bool seen = std::any_of(scan->begin(), scan->end(), [&](const LabelledPoint& point) {
+      const Vec3 p = rotatedPoint(R_IS, point);
       return ((p.array() >= box.min.array() - kCloudMatchMargin) && (p.array() <= box.max.array() + kCloudMatchMargin))
           .all();
     });
@@ -44,7 +48,7 @@ Vec3List sceneCloud(const SceneDocument& doc) {
                        "no point of " + doc.json["cloud"].get<std::string>() +
                            " lies on or near this object: not the scan of this scene");
   }
-  return *std::move(cloud_W);
+  return *std::move(scan);
 }
 
 // A --probabilities file: {"pairs": [{"from": ID, "to": ID, "p": P}, ...]} (the
@@ -128,8 +132,10 @@ int decideIncomplete(const DecideArgs& a, const SceneDocument& doc) {
   if (!a.probabilities.empty()) {
     probabilities = probabilitiesFile(a.probabilities, ids);
   } else {
-    const Vec3List cloud_W = sceneCloud(doc);
-    const SupportProbabilities predicted = supportModel(a, doc).predict(doc.scene, cloud_W);
+    const std::vector<LabelledPoint> scan = sceneScan(doc);
+    const SupportModel model = supportModel(a, doc);
+    const DbafCloud cloud(scan, doc.q_IS.toRotationMatrix(), model.featureOptions().sigma);
+    const SupportProbabilities predicted = model.predict(doc.scene, cloud);
     if (predicted.ids != ids || predicted.p.size() != static_cast<std::size_t>(n) * n)
       throw std::logic_error("the support model did not answer for the scene's movable objects in scene order");
     probabilities = SupportMatrix(n, 0.0);

@@ -59,18 +59,31 @@ inline void expMinus(Lanes& x) {
 }  // namespace
 
 DbafCloud::DbafCloud(const Vec3List& cloud_W, double sigma) : sigma_(sigma), size_(cloud_W.size()) {
-  if (!(sigma > 0 && std::isfinite(sigma))) throw std::invalid_argument("DBAF: sigma must be a positive distance");
-  if (cloud_W.empty()) return;
-  double lo = cloud_W[0].x(), hi = lo;
-  for (const Vec3& p : cloud_W) lo = std::min(lo, p.x()), hi = std::max(hi, p.x());
+  bin([&](std::size_t k) -> const Vec3& { return cloud_W[k]; });
+}
+
+DbafCloud::DbafCloud(const std::vector<LabelledPoint>& cloud, const Mat3& R_W, double sigma)
+    : sigma_(sigma), size_(cloud.size()) {
+  bin([&](std::size_t k) { return rotatedPoint(R_W, cloud[k]); });
+}
+
+template <class PointAt>
+void DbafCloud::bin(PointAt point) {
+  if (!(sigma_ > 0 && std::isfinite(sigma_))) throw std::invalid_argument("DBAF: sigma must be a positive distance");
+  if (size_ == 0) return;
+  double lo = point(0).x(), hi = lo;
+  for (std::size_t k = 0; k < size_; ++k) {
+    const double x = point(k).x();
+    lo = std::min(lo, x), hi = std::max(hi, x);
+  }
   if (!std::isfinite(lo) || !std::isfinite(hi)) throw std::invalid_argument("DBAF: the cloud has a point that is not finite");
   x0_ = lo;
-  slab_width_ = std::max(kSlabSigmas * sigma, (hi - lo) / (kMaxSlabs - 1));
+  slab_width_ = std::max(kSlabSigmas * sigma_, (hi - lo) / (kMaxSlabs - 1));
   const int slabs = static_cast<int>((hi - lo) / slab_width_) + 1;
   // Computed twice rather than kept: a list of 300k slab numbers is 300 fresh pages.
   const auto slab_of = [&](const Vec3& p) { return std::min(static_cast<int>((p.x() - lo) / slab_width_), slabs - 1); };
   std::vector<std::size_t> count(slabs, 0);
-  for (const Vec3& p : cloud_W) ++count[slab_of(p)];
+  for (std::size_t k = 0; k < size_; ++k) ++count[slab_of(point(k))];
   // Each slab starts on a multiple of 4 and is padded with far points: whole lanes only.
   slab_start_.assign(slabs + 1, 0);
   for (int b = 0; b < slabs; ++b) slab_start_[b + 1] = slab_start_[b] + (count[b] + 3) / 4 * 4;
@@ -78,11 +91,12 @@ DbafCloud::DbafCloud(const Vec3List& cloud_W, double sigma) : sigma_(sigma), siz
   y_.assign(slab_start_.back(), kFarAway);
   z_.assign(slab_start_.back(), kFarAway);
   std::vector<std::size_t> next(slab_start_.begin(), slab_start_.end() - 1);
-  for (std::size_t k = 0; k < cloud_W.size(); ++k) {  // cloud order within a slab
-    const std::size_t at = next[slab_of(cloud_W[k])]++;
-    x_[at] = cloud_W[k].x();
-    y_[at] = cloud_W[k].y();
-    z_[at] = cloud_W[k].z();
+  for (std::size_t k = 0; k < size_; ++k) {  // cloud order within a slab
+    const Vec3 p = point(k);
+    const std::size_t at = next[slab_of(p)]++;
+    x_[at] = p.x();
+    y_[at] = p.y();
+    z_[at] = p.z();
   }
 }
 
@@ -162,8 +176,12 @@ PairFeatures pairFeatures(const ObjectFeatures& x, const ObjectFeatures& y) {
 
 std::vector<ObjectFeatures> detectedFeatures(const Scene& detected, const Vec3List& cloud_W,
                                              const FeatureOptions& options) {
+  return detectedFeatures(detected, DbafCloud(cloud_W, options.sigma), options);
+}
+
+std::vector<ObjectFeatures> detectedFeatures(const Scene& detected, const DbafCloud& cloud,
+                                             const FeatureOptions& options) {
   const double floor_z = floorHeight(detected);
-  const DbafCloud cloud(cloud_W, options.sigma);
   std::vector<ObjectFeatures> features;
   for (int i : detected.movableObjects())
     features.push_back(objectFeatures(detected.objects[i], floor_z, cloud, options));

@@ -37,11 +37,11 @@ Learner learnerFromName(const std::string& name) {
 Vec3List cloudInWorld(const SceneDocument& doc, const std::vector<LabelledPoint>& cloud) {
   const Mat3 R_IS = doc.q_IS.toRotationMatrix();  // once, not a quaternion product per point
   Vec3List points(cloud.size());
-  for (std::size_t k = 0; k < cloud.size(); ++k) points[k] = R_IS * Vec3(cloud[k].x, cloud[k].y, cloud[k].z);
+  for (std::size_t k = 0; k < cloud.size(); ++k) points[k] = rotatedPoint(R_IS, cloud[k]);
   return points;
 }
 
-std::optional<Vec3List> readSceneCloud(const SceneDocument& doc) {
+std::optional<std::vector<LabelledPoint>> readSceneScan(const SceneDocument& doc) {
   const auto field = doc.json.find("cloud");
   if (field == doc.json.end() || field->is_null()) return std::nullopt;
   if (!field->is_string() || field->get<std::string>().empty())
@@ -58,7 +58,13 @@ std::optional<Vec3List> readSceneCloud(const SceneDocument& doc) {
   std::erase_if(points, [](const LabelledPoint& p) {
     return !std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z);
   });
-  return cloudInWorld(doc, points);
+  return points;
+}
+
+std::optional<Vec3List> readSceneCloud(const SceneDocument& doc) {
+  std::optional<std::vector<LabelledPoint>> scan = readSceneScan(doc);
+  if (!scan) return std::nullopt;
+  return cloudInWorld(doc, *scan);
 }
 
 FeatureScaling FeatureScaling::fit(const std::vector<PairFeatures>& rows) {
@@ -100,9 +106,18 @@ std::vector<double> SupportModel::probabilities(const std::vector<PairFeatures>&
 
 SupportProbabilities SupportModel::predict(const Scene& detected, const Vec3List& cloud_W,
                                            const FeatureOptions& options) const {
+  return predict(detected, DbafCloud(cloud_W, options.sigma), options);
+}
+
+SupportProbabilities SupportModel::predict(const Scene& detected, const DbafCloud& cloud) const {
+  return predict(detected, cloud, features_);
+}
+
+SupportProbabilities SupportModel::predict(const Scene& detected, const DbafCloud& cloud,
+                                           const FeatureOptions& options) const {
   SupportProbabilities out;
   out.ids = detected.idsOf(detected.movableObjects());
-  const std::vector<ObjectFeatures> objects = detectedFeatures(detected, cloud_W, options);
+  const std::vector<ObjectFeatures> objects = detectedFeatures(detected, cloud, options);
   const std::size_t n = objects.size();
   std::vector<PairFeatures> rows;
   for (std::size_t i = 0; i < n; ++i)

@@ -58,6 +58,28 @@ TEST(Dbaf, MatchesThePlainSumWithinTheStatedError) {
   EXPECT_EQ(dbaf(Vec3::Zero(), {Vec3(0, 6.01 * sigma, 0)}, sigma), 0.0);
 }
 
+TEST(Dbaf, FilePointsRotatedAsBinnedGiveTheSameBitsAsTheRotatedList) {
+  // decide bins a cloud file's float points into the DBAF cloud, rotating each
+  // into the internal frame on the way; the list rotated first is the reference.
+  const double sigma = 0.1;
+  Random random(11);
+  std::vector<LabelledPoint> file;
+  for (int k = 0; k < 5000; ++k)
+    file.push_back({static_cast<float>(random.uniform(-1.5, 1.5)), static_cast<float>(random.uniform(0.0, 1.0)),
+                    static_cast<float>(random.uniform(-0.5, 0.5)), static_cast<std::uint32_t>(k % 7)});
+  const Mat3 R = Quat(Eigen::AngleAxisd(std::numbers::pi / 2, Vec3::UnitX())).toRotationMatrix();  // y up to z up
+  Vec3List rotated;
+  for (const LabelledPoint& p : file) rotated.push_back(rotatedPoint(R, p));
+  EXPECT_NEAR(rotated[0].z(), file[0].y, 1e-6);  // the rotation does turn y into z
+  const DbafCloud from_file(file, R, sigma), from_list(rotated, sigma);
+  for (const Vec3& cp : {Vec3(0, 0, 0.5), Vec3(1.4, 0.4, 0.9), Vec3(-3, 0, 0.5), Vec3(0.3, -0.2, 0.1)}) {
+    EXPECT_EQ(from_file(cp), from_list(cp)) << cp.transpose();
+    const double exact = plainDbaf(cp, rotated, sigma);
+    EXPECT_NEAR(from_file(cp), exact, 1e-12 * exact + std::exp(-18.0) * term(0.0, sigma)) << cp.transpose();
+  }
+  EXPECT_GT(from_file(Vec3(0, 0, 0.5)), 0.0);
+}
+
 TEST(Dbaf, ExponentialIsAccurateOverTheWholeRange) {
   // One point at distance r: the term is e^(-r^2 / 2 sigma^2) of the peak, for
   // exponents x from 0 up to the cut-off at 18. The exponential's own error is

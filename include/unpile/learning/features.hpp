@@ -7,6 +7,7 @@
 //   FDBAF(X) = [f(cp1) ... f(cp6)] (5.10-5.12), cp = centroid -/+ d along x, y, z.
 // The thesis is y up; here z is up, so FBB's third and sixth entries are heights.
 #include <unpile/scene/scene.hpp>
+#include <unpile/sensing/cloud_io.hpp>
 
 #include <array>
 #include <string>
@@ -24,6 +25,9 @@ using PairFeatures = std::array<double, kPairFeatureCount>;
 // Column names of PairFeatures, in order (the dataset CSV's feature columns).
 const std::array<std::string, kPairFeatureCount>& pairFeatureNames();
 
+// A cloud file's point rotated by R (cloudInWorld and DbafCloud share it, so the same bits).
+inline Vec3 rotatedPoint(const Mat3& R, const LabelledPoint& p) { return R * Vec3(p.x, p.y, p.z); }
+
 // f(cp) of eq. 5.10: the mean over the cloud of the 3-D normal density N(cp; p_k, sigma^2 I),
 // in m^-3. (The thesis prints the normaliser as sqrt((2 pi sigma)^3); the density's is
 // (2 pi sigma^2)^(3/2). A constant factor either way.) An empty cloud gives 0.
@@ -38,9 +42,14 @@ double dbaf(const Vec3& cp, const Vec3List& cloud_W, double sigma);
 class DbafCloud {
  public:
   DbafCloud(const Vec3List& cloud_W, double sigma);
+  // The points of a cloud file (finite ones) rotated into W as they are binned,
+  // rotatedPoint by rotatedPoint: the same bits as from the rotated list, without it.
+  DbafCloud(const std::vector<LabelledPoint>& cloud, const Mat3& R_W, double sigma);
   double operator()(const Vec3& cp) const;
 
  private:
+  template <class PointAt>
+  void bin(PointAt point);  // point(k) is the k-th of size_ points in W
   double sigma_;
   std::size_t size_;  // points of the cloud
   double x0_ = 0.0, slab_width_ = 1.0;
@@ -66,6 +75,9 @@ PairFeatures pairFeatures(const ObjectFeatures& x, const ObjectFeatures& y);
 
 // Features of every object of `detected` (scene order, movable objects only).
 std::vector<ObjectFeatures> detectedFeatures(const Scene& detected, const Vec3List& cloud_W,
+                                             const FeatureOptions& options);
+// The same from a binned cloud (made with options.sigma).
+std::vector<ObjectFeatures> detectedFeatures(const Scene& detected, const DbafCloud& cloud,
                                              const FeatureOptions& options);
 
 }  // namespace unpile

@@ -32,10 +32,12 @@ Learner learnerFromName(const std::string& name);
 // The points of a cloud file (in the scene file's frame) in the internal z-up frame.
 Vec3List cloudInWorld(const SceneDocument& doc, const std::vector<LabelledPoint>& cloud);
 
-// The scan that the scene's "cloud" field names (relative to sceneFolder), in the
-// internal z-up frame, without an organized cloud's rays that had no return;
-// nullopt when the scene names no cloud. A missing or unreadable file is an
-// InputError naming the scene and the field.
+// The scan that the scene's "cloud" field names (relative to sceneFolder), as
+// the file holds it (the scene file's frame) without an organized cloud's rays
+// that had no return; nullopt when the scene names no cloud. A missing or
+// unreadable file is an InputError naming the scene and the field.
+std::optional<std::vector<LabelledPoint>> readSceneScan(const SceneDocument& doc);
+// The same in the internal z-up frame (cloudInWorld).
 std::optional<Vec3List> readSceneCloud(const SceneDocument& doc);
 
 // Standardisation of the features learned from the training rows: x' = (x - mean) / scale.
@@ -77,12 +79,17 @@ class SupportModel {
   SupportProbabilities predict(const Scene& detected, const Vec3List& cloud_W) const {
     return predict(detected, cloud_W, features_);
   }
+  // The same from the cloud binned once (with featureOptions().sigma): `decide`
+  // bins a file's points straight into it, with no list of them in W between.
+  SupportProbabilities predict(const Scene& detected, const DbafCloud& cloud) const;
 
   // The whole model file.
   std::string toBytes() const;
   void save(const std::string& path) const;  // writeText: whole or not at all
 
  private:
+  SupportProbabilities predict(const Scene& detected, const DbafCloud& cloud, const FeatureOptions& options) const;
+
   Learner learner_;
   FeatureOptions features_;
   FeatureScaling scaling_;

@@ -1,0 +1,37 @@
+// Plugins (src/io/backend_plugin.hpp): the in-tree build's load, and one that
+// is not there is an error naming it and the folders searched.
+#include "io/backend_plugin.hpp"
+
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+#include <string>
+
+namespace unpile {
+namespace {
+
+TEST(BackendPlugin, LoadsTheBuiltPluginOnceAndGivesItsEntry) {
+  void* first = backendEntry("assimp", "unpileReadMeshFile");
+  EXPECT_NE(first, nullptr);
+  EXPECT_EQ(backendEntry("assimp", "unpileReadMeshFile"), first);
+}
+
+TEST(BackendPlugin, AMissingPluginOrEntryIsAnErrorSayingWhich) {
+  try {
+    backendEntry("nosuch", "entry");
+    FAIL() << "no error";
+  } catch (const std::runtime_error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("unpile_nosuch.so: not found in "), std::string::npos) << what;
+    EXPECT_NE(what.find(UNPILE_TEST_PLUGIN_DIR), std::string::npos) << what;
+  }
+  try {
+    backendEntry("assimp", "noSuchEntry");
+    FAIL() << "no error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("noSuchEntry"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace unpile
