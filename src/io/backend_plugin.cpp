@@ -38,7 +38,7 @@ void* backendEntry(const std::string& name, const char* entry) {
     reason = "not found in";
     for (const std::filesystem::path& folder : pluginFolders()) reason += " " + folder.string();
   }
-  throw std::runtime_error("cannot load unpile's " + name + " backend " + file + ": " + reason);
+  throw MissingBackend("cannot load unpile's " + name + " backend " + file + ": " + reason);
 }
 
 }  // namespace unpile

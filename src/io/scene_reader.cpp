@@ -1,6 +1,7 @@
 #include <unpile/io/scene_io.hpp>
 #include <unpile/scene/container.hpp>
 
+#include "backend_plugin.hpp"
 #include "field_typos.hpp"
 #include "json_fields.hpp"
 #include "mesh_file.hpp"
@@ -90,6 +91,8 @@ std::vector<Vec3List> readMesh(const FieldContext& ctx, const json& shape, const
   std::vector<Vec3List> meshes;
   try {
     meshes = io::readMeshFile(file.string());
+  } catch (const MissingBackend&) {
+    throw;
   } catch (const std::runtime_error& e) {
     ctx.fail("file", file.string() + ": " + e.what());
   }

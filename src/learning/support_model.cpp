@@ -2,6 +2,7 @@
 #include <unpile/core/error.hpp>
 #include <unpile/learning/support_model.hpp>
 
+#include "io/backend_plugin.hpp"
 #include "learning/classifier.hpp"
 #include "learning/default_model.hpp"
 
@@ -191,6 +192,8 @@ SupportModel SupportModel::fromBytes(const std::string& bytes, const std::string
   try {
     return SupportModel(learner, features, scaling, header.value("params", nlohmann::json::object()),
                         deserialiseClassifier(learner, payload));
+  } catch (const MissingBackend&) {
+    throw;
   } catch (const std::runtime_error& e) {
     throw fail("learner", std::string("corrupt model: ") + e.what());
   }

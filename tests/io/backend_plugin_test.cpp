@@ -4,7 +4,6 @@
 
 #include <gtest/gtest.h>
 
-#include <stdexcept>
 #include <string>
 
 namespace unpile {
@@ -20,7 +19,7 @@ TEST(BackendPlugin, AMissingPluginOrEntryIsAnErrorSayingWhich) {
   try {
     backendEntry("nosuch", "entry");
     FAIL() << "no error";
-  } catch (const std::runtime_error& e) {
+  } catch (const MissingBackend& e) {
     const std::string what = e.what();
     EXPECT_NE(what.find("unpile_nosuch.so: not found in "), std::string::npos) << what;
     EXPECT_NE(what.find(UNPILE_TEST_PLUGIN_DIR), std::string::npos) << what;
@@ -28,7 +27,7 @@ TEST(BackendPlugin, AMissingPluginOrEntryIsAnErrorSayingWhich) {
   try {
     backendEntry("assimp", "noSuchEntry");
     FAIL() << "no error";
-  } catch (const std::runtime_error& e) {
+  } catch (const MissingBackend& e) {
     EXPECT_NE(std::string(e.what()).find("noSuchEntry"), std::string::npos) << e.what();
   }
 }
