@@ -23,7 +23,7 @@ std::vector<std::filesystem::path> pluginFolders() {
 }  // namespace
 
 void* backendEntry(const std::string& name, const char* entry) {
-  const std::string file = "unpile_" + name + ".so";
+  const std::string file = std::string("unpile_").append(name).append(".so");
   std::string reason;  // of the first file that exists but does not load
   for (const std::filesystem::path& folder : pluginFolders()) {
     const std::filesystem::path path = folder / file;
@@ -36,7 +36,7 @@ void* backendEntry(const std::string& name, const char* entry) {
   }
   if (reason.empty()) {
     reason = "not found in";
-    for (const std::filesystem::path& folder : pluginFolders()) reason += " " + folder.string();
+    for (const std::filesystem::path& folder : pluginFolders()) reason.append(" ").append(folder.string());
   }
   throw MissingBackend("cannot load unpile's " + name + " backend " + file + ": " + reason);
 }
