@@ -1,6 +1,8 @@
 // Pair features of thesis §5.3.2 (eq. 5.10-5.16).
 #include <unpile/learning/features.hpp>
 
+#include "core/huge_pages.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -87,9 +89,10 @@ void DbafCloud::bin(PointAt point) {
   // Each slab starts on a multiple of 4 and is padded with far points: whole lanes only.
   slab_start_.assign(slabs + 1, 0);
   for (int b = 0; b < slabs; ++b) slab_start_[b + 1] = slab_start_[b] + (count[b] + 3) / 4 * 4;
-  x_.assign(slab_start_.back(), kFarAway);
-  y_.assign(slab_start_.back(), kFarAway);
-  z_.assign(slab_start_.back(), kFarAway);
+  for (std::vector<double>* coordinate : {&x_, &y_, &z_}) {
+    reserveOnHugePages(*coordinate, slab_start_.back());
+    coordinate->assign(slab_start_.back(), kFarAway);
+  }
   std::vector<std::size_t> next(slab_start_.begin(), slab_start_.end() - 1);
   for (std::size_t k = 0; k < size_; ++k) {  // cloud order within a slab
     const Vec3 p = point(k);

@@ -4,6 +4,8 @@
 #include "cloud_fields.hpp"
 #include "lzf.hpp"
 
+#include "core/huge_pages.hpp"
+
 #include <algorithm>
 #include <bit>
 #include <cstdint>
@@ -56,6 +58,7 @@ std::vector<LabelledPoint> binaryRows(const char* data, const std::vector<Field>
                                       std::size_t n) {
   std::vector<LabelledPoint> points;
   if (rowsAreLabelledPoints(fields)) {
+    reserveOnHugePages(points, n);
     points.resize(n);
     if (n > 0) std::memcpy(points.data(), data, n * sizeof(LabelledPoint));  // an empty cloud may have no data pointer
     return points;
