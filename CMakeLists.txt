@@ -59,8 +59,6 @@ find_library(LIBSVM_LIBRARY svm REQUIRED)
 # (Debian's xgboost CMake file also wants the xgboost program: the library alone is found.)
 find_path(XGBOOST_INCLUDE_DIR xgboost/c_api.h REQUIRED)
 find_library(XGBOOST_LIBRARY xgboost REQUIRED)
-# XGBoost's OpenMP runtime, whose thread count loading a model has to set (xgboost_learner.cpp).
-find_package(OpenMP REQUIRED COMPONENTS CXX)
 
 # One target per module: core <- geometry <- scene <- {io, refine, contacts};
 # contacts <- statics <- decision; core <- worlds; {learning, worlds} <- evaluation.
@@ -197,8 +195,8 @@ unpile_module(learning
           src/learning/support_model.cpp src/learning/classifier.cpp src/learning/xgboost_learner.cpp
           ${UNPILE_DEFAULT_MODEL_CPP}
   PUBLIC unpile::io unpile::sensing
-  PRIVATE ${XGBOOST_LIBRARY} ${OpenMP_CXX_LIBRARIES})
-target_include_directories(unpile_learning SYSTEM PRIVATE ${XGBOOST_INCLUDE_DIR} ${OpenMP_CXX_INCLUDE_DIRS})
+  PRIVATE ${XGBOOST_LIBRARY} ${CMAKE_DL_LIBS})
+target_include_directories(unpile_learning SYSTEM PRIVATE ${XGBOOST_INCLUDE_DIR})
 # The shipped model is XGBoost's; the other learners are a plugin.
 unpile_plugin(learning learners
   SOURCES src/learning/learners_plugin.cpp src/learning/opencv_learners.cpp src/learning/svm_learner.cpp

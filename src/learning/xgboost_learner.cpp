@@ -2,8 +2,9 @@
 // P(label = 1)). One thread and a fixed seed make a training reproducible.
 #include "learning/classifier.hpp"
 
-#include <omp.h>
 #include <xgboost/c_api.h>
+
+#include <dlfcn.h>
 
 #include <limits>
 #include <stdexcept>
@@ -19,15 +20,27 @@ void check(int status) {
 // XGBoost (1.6) loads the trees in a parallel loop of OpenMP's default thread
 // count, whatever "nthread" says: once started, the idle workers spun on the CPU
 // through the rest of `decide` (15 ms of its 115). So the loop gets one thread.
+// The OpenMP runtime is XGBoost's own, found where its library brought it in
+// (unpile uses none itself; none at all in an XGBoost built without OpenMP).
 class OneOpenMpThread {
  public:
-  OneOpenMpThread() : threads_(omp_get_max_threads()) { omp_set_num_threads(1); }
-  ~OneOpenMpThread() { omp_set_num_threads(threads_); }
+  OneOpenMpThread()
+      : get_(reinterpret_cast<int (*)()>(dlsym(RTLD_DEFAULT, "omp_get_max_threads"))),
+        set_(reinterpret_cast<void (*)(int)>(dlsym(RTLD_DEFAULT, "omp_set_num_threads"))) {
+    if (!get_ || !set_) return;
+    threads_ = get_();
+    set_(1);
+  }
+  ~OneOpenMpThread() {
+    if (get_ && set_) set_(threads_);
+  }
   OneOpenMpThread(const OneOpenMpThread&) = delete;
   OneOpenMpThread& operator=(const OneOpenMpThread&) = delete;
 
  private:
-  int threads_;
+  int (*get_)();
+  void (*set_)(int);
+  int threads_ = 1;
 };
 
 class Matrix {
