@@ -91,7 +91,9 @@ function(unpile_plugin module name)
                         CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
   target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/src)
   target_link_libraries(${target} PRIVATE Eigen3::Eigen nlohmann_json::nlohmann_json ${P_PRIVATE})
-  target_link_options(${target} PRIVATE LINKER:--no-undefined)  # nothing wanted from the program
+  if(NOT UNPILE_BUILD_FUZZERS)  # (a sanitized plugin takes the sanitizer's runtime from the program)
+    target_link_options(${target} PRIVATE LINKER:--no-undefined)  # nothing wanted from the program
+  endif()
   install(TARGETS ${target} LIBRARY DESTINATION ${UNPILE_PLUGIN_SUBDIR})
   add_dependencies(unpile_${module} ${target})  # whatever links the module gets its plugin built
 endfunction()
