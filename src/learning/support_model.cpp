@@ -3,6 +3,7 @@
 #include <unpile/io/scene_io.hpp>
 #include <unpile/learning/support_model.hpp>
 
+#include "io/backend_plugin.hpp"
 #include "learning/classifier.hpp"
 #include "learning/default_model.hpp"
 
@@ -74,9 +75,18 @@ std::vector<double> SupportModel::probabilities(const std::vector<PairFeatures>&
 
 SupportProbabilities SupportModel::predict(const Scene& detected, const Vec3List& cloud_W,
                                            const FeatureOptions& options) const {
+  return predict(detected, DbafCloud(cloud_W, options.sigma), options);
+}
+
+SupportProbabilities SupportModel::predict(const Scene& detected, const DbafCloud& cloud) const {
+  return predict(detected, cloud, features_);
+}
+
+SupportProbabilities SupportModel::predict(const Scene& detected, const DbafCloud& cloud,
+                                           const FeatureOptions& options) const {
   SupportProbabilities out;
   out.ids = detected.idsOf(detected.movableObjects());
-  const std::vector<ObjectFeatures> objects = detectedFeatures(detected, cloud_W, options);
+  const std::vector<ObjectFeatures> objects = detectedFeatures(detected, cloud, options);
   const std::size_t n = objects.size();
   std::vector<PairFeatures> rows;
   for (std::size_t i = 0; i < n; ++i)
@@ -150,6 +160,8 @@ SupportModel SupportModel::fromBytes(const std::string& bytes, const std::string
   try {
     return SupportModel(learner, features, scaling, header.value("params", nlohmann::json::object()),
                         deserialiseClassifier(learner, payload));
+  } catch (const MissingBackend&) {
+    throw;
   } catch (const std::runtime_error& e) {
     throw fail("learner", std::string("corrupt model: ") + e.what());
   }

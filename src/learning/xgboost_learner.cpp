@@ -4,6 +4,8 @@
 
 #include <xgboost/c_api.h>
 
+#include <dlfcn.h>
+
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -14,6 +16,32 @@ namespace {
 void check(int status) {
   if (status != 0) throw std::runtime_error(std::string("XGBoost: ") + XGBGetLastError());
 }
+
+// XGBoost (1.6) loads the trees in a parallel loop of OpenMP's default thread
+// count, whatever "nthread" says: once started, the idle workers spun on the CPU
+// through the rest of `decide` (15 ms of its 115). So the loop gets one thread.
+// The OpenMP runtime is XGBoost's own, found where its library brought it in
+// (unpile uses none itself; none at all in an XGBoost built without OpenMP).
+class OneOpenMpThread {
+ public:
+  OneOpenMpThread()
+      : get_(reinterpret_cast<int (*)()>(dlsym(RTLD_DEFAULT, "omp_get_max_threads"))),
+        set_(reinterpret_cast<void (*)(int)>(dlsym(RTLD_DEFAULT, "omp_set_num_threads"))) {
+    if (!get_ || !set_) return;
+    threads_ = get_();
+    set_(1);
+  }
+  ~OneOpenMpThread() {
+    if (get_ && set_) set_(threads_);
+  }
+  OneOpenMpThread(const OneOpenMpThread&) = delete;
+  OneOpenMpThread& operator=(const OneOpenMpThread&) = delete;
+
+ private:
+  int (*get_)();
+  void (*set_)(int);
+  int threads_ = 1;
+};
 
 class Matrix {
  public:
@@ -95,6 +123,7 @@ std::unique_ptr<Classifier> trainBoosted(const nlohmann::json& params, const std
 std::unique_ptr<Classifier> loadBoosted(const std::string& payload) {
   auto booster = std::make_unique<Booster>(nullptr, 0);
   try {
+    const OneOpenMpThread one;
     check(XGBoosterLoadModelFromBuffer(booster->handle(), payload.data(), payload.size()));
     booster->set("nthread", "1");
   } catch (const std::runtime_error&) {

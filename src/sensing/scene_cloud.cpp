@@ -10,11 +10,11 @@ namespace unpile {
 Vec3List cloudInWorld(const SceneDocument& doc, const std::vector<LabelledPoint>& cloud) {
   const Mat3 R_IS = doc.q_IS.toRotationMatrix();  // once, not a quaternion product per point
   Vec3List points(cloud.size());
-  for (std::size_t k = 0; k < cloud.size(); ++k) points[k] = R_IS * Vec3(cloud[k].x, cloud[k].y, cloud[k].z);
+  for (std::size_t k = 0; k < cloud.size(); ++k) points[k] = rotatedPoint(R_IS, cloud[k]);
   return points;
 }
 
-std::optional<Vec3List> readSceneCloud(const SceneDocument& doc) {
+std::optional<std::vector<LabelledPoint>> readSceneScan(const SceneDocument& doc) {
   const auto field = doc.json.find("cloud");
   if (field == doc.json.end() || field->is_null()) return std::nullopt;
   if (!field->is_string() || field->get<std::string>().empty())
@@ -31,7 +31,13 @@ std::optional<Vec3List> readSceneCloud(const SceneDocument& doc) {
   std::erase_if(points, [](const LabelledPoint& p) {
     return !std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z);
   });
-  return cloudInWorld(doc, points);
+  return points;
+}
+
+std::optional<Vec3List> readSceneCloud(const SceneDocument& doc) {
+  std::optional<std::vector<LabelledPoint>> scan = readSceneScan(doc);
+  if (!scan) return std::nullopt;
+  return cloudInWorld(doc, *scan);
 }
 
 }  // namespace unpile

@@ -7,6 +7,8 @@
 //   FDBAF(X) = [f(cp1) ... f(cp6)] (5.10-5.12), cp = centroid -/+ d along x, y, z.
 // The thesis is y up; here z is up, so FBB's third and sixth entries are heights.
 #include <unpile/scene/scene.hpp>
+#include <unpile/sensing/cloud_io.hpp>
+#include <unpile/sensing/scene_cloud.hpp>
 
 #include <array>
 #include <string>
@@ -38,9 +40,14 @@ double dbaf(const Vec3& cp, const Vec3List& cloud_W, double sigma);
 class DbafCloud {
  public:
   DbafCloud(const Vec3List& cloud_W, double sigma);
+  // The points of a cloud file (finite ones) rotated into W as they are binned,
+  // rotatedPoint by rotatedPoint: the same bits as from the rotated list, without it.
+  DbafCloud(const std::vector<LabelledPoint>& cloud, const Mat3& R_W, double sigma);
   double operator()(const Vec3& cp) const;
 
  private:
+  template <class PointAt>
+  void bin(PointAt point);  // point(k) is the k-th of size_ points in W
   double sigma_;
   std::size_t size_;  // points of the cloud
   double x0_ = 0.0, slab_width_ = 1.0;
@@ -66,6 +73,9 @@ PairFeatures pairFeatures(const ObjectFeatures& x, const ObjectFeatures& y);
 
 // Features of every object of `detected` (scene order, movable objects only).
 std::vector<ObjectFeatures> detectedFeatures(const Scene& detected, const Vec3List& cloud_W,
+                                             const FeatureOptions& options);
+// The same from a binned cloud (made with options.sigma).
+std::vector<ObjectFeatures> detectedFeatures(const Scene& detected, const DbafCloud& cloud,
                                              const FeatureOptions& options);
 
 }  // namespace unpile

@@ -65,12 +65,17 @@ class SupportModel {
   SupportProbabilities predict(const Scene& detected, const Vec3List& cloud_W) const {
     return predict(detected, cloud_W, features_);
   }
+  // The same from the cloud binned once (with featureOptions().sigma): `decide`
+  // bins a file's points straight into it, with no list of them in W between.
+  SupportProbabilities predict(const Scene& detected, const DbafCloud& cloud) const;
 
   // The whole model file.
   std::string toBytes() const;
   void save(const std::string& path) const;  // writeText: whole or not at all
 
  private:
+  SupportProbabilities predict(const Scene& detected, const DbafCloud& cloud, const FeatureOptions& options) const;
+
   Learner learner_;
   FeatureOptions features_;
   FeatureScaling scaling_;

@@ -9,13 +9,18 @@
 
 namespace unpile {
 
+// A cloud file's point rotated by R (cloudInWorld and DbafCloud share it, so the same bits).
+inline Vec3 rotatedPoint(const Mat3& R, const LabelledPoint& p) { return R * Vec3(p.x, p.y, p.z); }
+
 // The points of a cloud file (in the scene file's frame) in the internal z-up frame.
 Vec3List cloudInWorld(const SceneDocument& doc, const std::vector<LabelledPoint>& cloud);
 
-// The scan that the scene's "cloud" field names (relative to sceneFolder), in the
-// internal z-up frame, without an organized cloud's rays that had no return;
-// nullopt when the scene names no cloud. A missing or unreadable file is an
-// InputError naming the scene and the field.
+// The scan that the scene's "cloud" field names (relative to sceneFolder), as
+// the file holds it (the scene file's frame) without an organized cloud's rays
+// that had no return; nullopt when the scene names no cloud. A missing or
+// unreadable file is an InputError naming the scene and the field.
+std::optional<std::vector<LabelledPoint>> readSceneScan(const SceneDocument& doc);
+// The same in the internal z-up frame (cloudInWorld).
 std::optional<Vec3List> readSceneCloud(const SceneDocument& doc);
 
 }  // namespace unpile
