@@ -21,8 +21,6 @@ rows() { "$unpile" dataset --piles "$1" --detected 5 --sets-per-pile 16 --seed 1
 
 piles 8 1001 "$work/test"
 rows "$work/test" "$work/test.csv"
-"$unpile" evaluate --data "$work/test.csv" --model data/models/default.model --out-dir "$work/evaluation-default"
-
 piles 15 1 "$work/train"
 rows "$work/train" "$work/train.csv"
 models=()
@@ -32,5 +30,5 @@ for m in rf svm mlp gbdt; do
 done
 "$unpile" evaluate --data "$work/test.csv" "${models[@]}" --model data/models/default.model \
   --out-dir "$work/evaluation"
-for run in evaluation-default evaluation; do scripts/evaluation_table.py "$work/$run" "$work/test.csv" > "$work/$run/table.md"; done
-echo "tables: $work/evaluation-default/table.md, $work/evaluation/table.md" >&2
+scripts/evaluation_table.py "$work/evaluation" "$work/test.csv" > "$work/evaluation/table.md"
+echo "table: $work/evaluation/table.md" >&2
