@@ -8,7 +8,7 @@
 #
 # 32 held-out piles (seeds 1001-1008 x box, cylinder, barrel, mix) of 30 to 60
 # objects in the container (thesis §5.5.1), 16 sets of m = 5 from each visible
-# layer, analysis labels; the shipped model (gbdt trained on pallet piles)
+# layer, analysis labels and the oracle's; the shipped model (gbdt trained on pallet piles)
 # and rf, svm, mlp, gbdt retrained on container piles of seeds 1-15, beside
 # the random and highest-centre-of-mass DMs (thesis §5.5.4).
 set -euo pipefail
@@ -31,4 +31,10 @@ done
 "$unpile" evaluate --data "$work/test.csv" "${models[@]}" --model data/models/default.model \
   --out-dir "$work/evaluation"
 scripts/evaluation_table.py "$work/evaluation" "$work/test.csv" > "$work/evaluation/table.md"
-echo "table: $work/evaluation/table.md" >&2
+# the same sets judged by the oracle's labels (about 15 minutes: every removal simulated)
+"$unpile" dataset --piles "$work/test" --detected 5 --sets-per-pile 16 --seed 1 --labels oracle \
+  --oracle-dir "$work/test-oracle" --out "$work/test-oracle.csv"
+"$unpile" evaluate --data "$work/test-oracle.csv" "${models[@]}" --model data/models/default.model \
+  --out-dir "$work/evaluation-oracle"
+scripts/evaluation_table.py "$work/evaluation-oracle" "$work/test-oracle.csv" > "$work/evaluation-oracle/table.md"
+echo "tables: $work/evaluation/table.md, $work/evaluation-oracle/table.md" >&2
