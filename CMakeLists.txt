@@ -86,12 +86,12 @@ function(unpile_plugin module name)
   cmake_parse_arguments(P "" "" "SOURCES;PRIVATE" ${ARGN})
   set(target unpile_${name}_plugin)
   add_library(${target} MODULE ${P_SOURCES})
-  set_target_properties(${target} PROPERTIES PREFIX "" OUTPUT_NAME unpile_${name}
+  set_target_properties(${target} PROPERTIES PREFIX "" OUTPUT_NAME unpile_${name}-${PROJECT_VERSION}
                         LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/${UNPILE_PLUGIN_SUBDIR}
                         CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
   target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/src)
   target_link_libraries(${target} PRIVATE Eigen3::Eigen nlohmann_json::nlohmann_json ${P_PRIVATE})
-  if(NOT UNPILE_BUILD_FUZZERS)  # (a sanitized plugin takes the sanitizer's runtime from the program)
+  if(NOT UNPILE_BUILD_FUZZERS AND NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")  # (a sanitized plugin takes the sanitizer's runtime from the program)
     target_link_options(${target} PRIVATE LINKER:--no-undefined)  # nothing wanted from the program
   endif()
   install(TARGETS ${target} LIBRARY DESTINATION ${UNPILE_PLUGIN_SUBDIR})
@@ -124,7 +124,8 @@ unpile_module(io
           src/io/mesh_file.cpp src/io/backend_plugin.cpp
   PUBLIC unpile::scene nlohmann_json::nlohmann_json
   PRIVATE ${CMAKE_DL_LIBS})
-target_compile_definitions(unpile_io PRIVATE UNPILE_PLUGIN_SUBDIR="${UNPILE_PLUGIN_SUBDIR}"
+target_compile_definitions(unpile_io PRIVATE UNPILE_PLUGIN_VERSION="${PROJECT_VERSION}"
+                           UNPILE_PLUGIN_SUBDIR="${UNPILE_PLUGIN_SUBDIR}"
                            UNPILE_PLUGIN_BUILD_DIR="${PROJECT_BINARY_DIR}/${UNPILE_PLUGIN_SUBDIR}"
                            UNPILE_PLUGIN_INSTALL_DIR="${CMAKE_INSTALL_FULL_LIBDIR}/unpile")
 unpile_plugin(io assimp SOURCES src/io/assimp_mesh_reader.cpp PRIVATE assimp::assimp)
@@ -205,8 +206,9 @@ unpile_plugin(learning learners
   PRIVATE ${OPENCV_ML_LIBRARY} ${OPENCV_CORE_LIBRARY} ${LIBSVM_LIBRARY})
 target_include_directories(unpile_learners_plugin SYSTEM PRIVATE ${OPENCV_INCLUDE_DIR} ${LIBSVM_INCLUDE_DIR})
 # The DBAF sums must give the same bits on every x86-64 build, -march=native (FMA)
-# included: the compiler may not fuse their multiply-adds (one rounding, not two).
-set_source_files_properties(src/learning/features.cpp PROPERTIES COMPILE_OPTIONS $<$<CXX_COMPILER_ID:GNU,Clang,AppleClang>:-ffp-contract=off>)
+# included: the compiler may not fuse their multiply-adds (one rounding, not two),
+# nor those of the rotation into the world frame that cloudInWorld shares with them.
+set_source_files_properties(src/learning/features.cpp src/sensing/scene_cloud.cpp PROPERTIES COMPILE_OPTIONS $<$<CXX_COMPILER_ID:GNU,Clang,AppleClang>:-ffp-contract=off>)
 install(FILES ${UNPILE_DEFAULT_MODEL} DESTINATION ${CMAKE_INSTALL_DATADIR}/unpile/models OPTIONAL)
 
 # `unpile evaluate`: classifiers and their decision makers on held-out piles (thesis §5.5.4).

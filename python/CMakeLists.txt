@@ -40,6 +40,9 @@ endforeach()
 file(RELATIVE_PATH module_to_libdir /prefix/${UNPILE_PYTHON_INSTALL_DIR}/unpile /prefix/${CMAKE_INSTALL_LIBDIR})
 set_target_properties(_unpile PROPERTIES INSTALL_RPATH $ORIGIN/${module_to_libdir})
 install(TARGETS _unpile LIBRARY DESTINATION ${UNPILE_PYTHON_INSTALL_DIR}/unpile COMPONENT python)
+# The plugins in the folder `unpile` beside the module (io/backend_plugin.hpp).
+install(TARGETS unpile_assimp_plugin unpile_learners_plugin
+        LIBRARY DESTINATION ${UNPILE_PYTHON_INSTALL_DIR}/unpile/unpile COMPONENT python)
 install(FILES ${package_sources} DESTINATION ${UNPILE_PYTHON_INSTALL_DIR}/unpile COMPONENT python)
 
 if(UNPILE_BUILD_TESTS)

@@ -57,9 +57,9 @@ fuzz_one() {
     -artifact_prefix=build-sanitize/artifacts/"$h"- "$found" tests/fuzz/corpus/"$h" > "$found.log" 2>&1 || status=$?
   { echo "== fuzz_$h"; tail -n 12 "$found.log"; } | flock build-sanitize/artifacts -c cat  # one report at a time
   rm -rf "$found" "$found.log"
-  [ "$status" -eq 0 ] || { echo "run-sanitizers: fuzz_$h found a failure (build-sanitize/artifacts/)" >&2; return 255; }
+  [ "$status" -eq 0 ] || { echo "run-sanitizers: fuzz_$h found a failure (build-sanitize/artifacts/)" >&2; return 1; }
 }
 export -f fuzz_one
 export fuzz_seconds
-# xargs stops at the first harness that returns 255 and exits non-zero.
+# xargs waits for every harness and exits non-zero when any failed.
 printf '%s\n' "${harnesses[@]}" | xargs -P "$jobs" -I{} bash -c 'fuzz_one "$1"' _ {}

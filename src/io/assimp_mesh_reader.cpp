@@ -1,4 +1,4 @@
-// The assimp plugin (unpile_assimp.so, see backend_plugin.hpp): mesh files read
+// The assimp plugin (unpile_assimp-VERSION.so, see backend_plugin.hpp): mesh files read
 // with assimp, for io::readMeshFile.
 #include "io/mesh_file.hpp"
 
@@ -39,14 +39,14 @@ void collect(const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent
 }  // namespace
 }  // namespace unpile::io
 
-extern "C" __attribute__((visibility("default"))) std::vector<unpile::Vec3List> unpileReadMeshFile(
-    const std::string& path) {
+// The meshes come back through `meshes`: a C entry cannot return a C++ object.
+extern "C" __attribute__((visibility("default"))) void unpileReadMeshFile(const std::string& path,
+                                                                          std::vector<unpile::Vec3List>& meshes) {
   Assimp::Importer importer;
   // No post-processing: aiProcess_PreTransformVertices would merge meshes that share a material.
   const aiScene* scene = importer.ReadFile(path, 0);
   if (!scene || !scene->mRootNode) throw std::runtime_error(importer.GetErrorString());
-  std::vector<unpile::Vec3List> meshes;
+  meshes.clear();
   unpile::io::collect(*scene, *scene->mRootNode, aiMatrix4x4(), meshes);
   if (meshes.empty()) throw std::runtime_error("no vertices in the file");
-  return meshes;
 }

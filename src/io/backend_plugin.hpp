@@ -15,11 +15,12 @@ struct MissingBackend : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// The C function `entry` of the plugin `name`, the library unpile_<name>.so,
-// loaded at the first call and kept for the life of the process. Searched in
-// the plugin folder beside the running program (<prefix>/bin/../<libdir>/unpile,
-// installed or in the build tree), then in the build tree's and the install
-// prefix's (for other programs linking unpile). Throws MissingBackend with the
+// The C function `entry` of the plugin `name`, the library
+// unpile_<name>-<version>.so, loaded at the first call and kept for the life of
+// the process. Searched in $UNPILE_PLUGIN_DIR, in the folder `unpile` beside
+// the file holding unpile's code (<libdir>/unpile for shared libraries), beside
+// the running program (<prefix>/bin/../<libdir>/unpile), in the install
+// prefix's and last in the build tree's. Throws MissingBackend with the
 // loader's reason when none loads.
 void* backendEntry(const std::string& name, const char* entry);
 

@@ -34,7 +34,7 @@ std::unique_ptr<Classifier> trainClassifier(Learner learner, const nlohmann::jso
 std::unique_ptr<Classifier> deserialiseClassifier(Learner learner, const std::string& payload);
 
 // Per learner (one file each). OpenCV's and libsvm's are in the learners plugin
-// (unpile_learners.so, see io/backend_plugin.hpp): the shipped model is XGBoost's,
+// (unpile_learners-VERSION.so, see io/backend_plugin.hpp): the shipped model is XGBoost's,
 // so `decide` does not load them.
 using TrainFunction = std::unique_ptr<Classifier>(const nlohmann::json& params, const std::vector<PairFeatures>& rows,
                                                   const std::vector<int>& labels, std::uint64_t seed);

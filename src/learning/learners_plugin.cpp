@@ -1,4 +1,4 @@
-// The learners plugin (unpile_learners.so, see io/backend_plugin.hpp): the
+// The learners plugin (unpile_learners-VERSION.so, see io/backend_plugin.hpp): the
 // random forest and MLP (OpenCV ml) and the SVM (libsvm), for classifier.cpp.
 #include "learning/classifier.hpp"
 

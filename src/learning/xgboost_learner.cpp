@@ -17,7 +17,7 @@ void check(int status) {
   if (status != 0) throw std::runtime_error(std::string("XGBoost: ") + XGBGetLastError());
 }
 
-// XGBoost (1.6) loads the trees in a parallel loop of OpenMP's default thread
+// XGBoost (1.7, Debian 12) loads the trees in a parallel loop of OpenMP's default thread
 // count, whatever "nthread" says: once started, the idle workers spun on the CPU
 // through the rest of `decide` (15 ms of its 115). So the loop gets one thread.
 // The OpenMP runtime is XGBoost's own, found where its library brought it in

@@ -48,14 +48,31 @@ def timed(*args, cwd):
     return time.monotonic() - start
 
 
-def killed(args, cwd, sig, seed, full_time):
-    """Runs the command and sends `sig` after a fraction of `full_time` drawn from `seed`."""
+def killed(args, cwd, sig, seed, full_time, fresh):
+    """Runs the command and sends `sig` after a fraction of `full_time` drawn from `seed`.
+
+    When the run ended before the signal (the reference was timed while other tests loaded the
+    machine), `fresh()` clears what it wrote and it runs again at half the delay, up to three times.
+    """
     delay = random.Random(seed).uniform(0.1, 0.7) * full_time
-    p = subprocess.Popen(command(*args), cwd=cwd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
-    time.sleep(delay)
-    p.send_signal(sig)
-    _, stderr = p.communicate(timeout=300)
-    return p.returncode, stderr
+    for attempt in range(4):
+        p = subprocess.Popen(command(*args), cwd=cwd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+        time.sleep(delay)
+        if p.poll() is None or attempt == 3:
+            p.send_signal(sig)
+            _, stderr = p.communicate(timeout=300)
+            return p.returncode, stderr
+        p.communicate(timeout=300)
+        fresh()
+        delay /= 2
+
+
+def emptied(folder):
+    """A callable that leaves `folder` empty (for killed's fresh start)."""
+    def empty():
+        shutil.rmtree(folder, ignore_errors=True)
+        folder.mkdir()
+    return empty
 
 
 def files(folder):
@@ -117,7 +134,8 @@ def test_generate_killed_and_resumed(reference, tmp_path):
     for sig, seed in KILLS:
         out = tmp_path / f"{sig.name}-{seed}"
         args = ("generate", *PILES, "--out-dir", out)
-        rc, stderr = killed(args, tmp_path, sig, seed, reference["generate_time"])
+        rc, stderr = killed(args, tmp_path, sig, seed, reference["generate_time"],
+                            lambda: shutil.rmtree(out, ignore_errors=True))
         stopped[sig] += check_stopped(rc, stderr, sig, out)
         check_partial_dataset(out, reference["data"])
         run(*args, "--resume", cwd=tmp_path)
@@ -132,7 +150,7 @@ def test_agree_killed_and_resumed_with_its_oracle_dir(reference, tmp_path):
         work = tmp_path / f"{sig.name}-{seed}"
         work.mkdir()
         args = ("agree", index, "--oracle-dir", "oracles", "--out", "agree.json", *ORACLE)
-        rc, stderr = killed(args, work, sig, seed, reference["agree_time"])
+        rc, stderr = killed(args, work, sig, seed, reference["agree_time"], emptied(work))
         stopped[sig] += check_stopped(rc, stderr, sig, work)
         if rc != 0:
             assert not (work / "agree.json").exists(), "a stopped agree wrote its report"
@@ -152,7 +170,7 @@ def test_oracle_killed_and_run_again(reference, tmp_path):
         work = tmp_path / f"{sig.name}-{seed}"
         work.mkdir()
         args = ("oracle", reference["pile"], "--out", "oracle.json", *ORACLE, *ONE_PILE)
-        rc, stderr = killed(args, work, sig, seed, reference["oracle_time"])
+        rc, stderr = killed(args, work, sig, seed, reference["oracle_time"], emptied(work))
         stopped[sig] += check_stopped(rc, stderr, sig, work)
         if rc != 0:
             assert not (work / "oracle.json").exists(), "a stopped oracle wrote its report"

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <string>
 
 namespace unpile {
@@ -21,7 +22,8 @@ TEST(BackendPlugin, AMissingPluginOrEntryIsAnErrorSayingWhich) {
     FAIL() << "no error";
   } catch (const MissingBackend& e) {
     const std::string what = e.what();
-    EXPECT_NE(what.find("unpile_nosuch.so: not found in "), std::string::npos) << what;
+    EXPECT_NE(what.find("unpile_nosuch-"), std::string::npos) << what;  // the version is in the name
+    EXPECT_NE(what.find(".so: not found in "), std::string::npos) << what;
     EXPECT_NE(what.find(UNPILE_TEST_PLUGIN_DIR), std::string::npos) << what;
   }
   try {
@@ -30,6 +32,19 @@ TEST(BackendPlugin, AMissingPluginOrEntryIsAnErrorSayingWhich) {
   } catch (const MissingBackend& e) {
     EXPECT_NE(std::string(e.what()).find("noSuchEntry"), std::string::npos) << e.what();
   }
+}
+
+TEST(BackendPlugin, TheFolderInTheEnvironmentIsSearchedFirst) {
+  setenv("UNPILE_PLUGIN_DIR", "/nonexistent/plugins", 1);
+  std::string what;
+  try {
+    backendEntry("nosuch", "entry");
+  } catch (const MissingBackend& e) {
+    what = e.what();
+  }
+  unsetenv("UNPILE_PLUGIN_DIR");
+  EXPECT_NE(what.find(".so: not found in /nonexistent/plugins "), std::string::npos) << what;
+  EXPECT_NE(what.find(UNPILE_TEST_PLUGIN_DIR), std::string::npos) << what;  // the others still follow
 }
 
 }  // namespace
