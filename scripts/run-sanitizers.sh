@@ -35,7 +35,9 @@ else
   for h in "${harnesses[@]}"; do targets+=(fuzz_replay_"$h" fuzz_"$h"); done
   cmake -S . -B build-sanitize -DUNPILE_TESTS_BUILD_CLI=OFF  # the tests that run the CLI are left out below
   cmake --build build-sanitize -j"$jobs" --target "${targets[@]}"
-  skip='_NOT_BUILT|^(package|schema|view|plots|cli|python)\.|Cli\.|^python_tests$'  # *Cli.* tests run the CLI
+  # *Cli.* tests run the CLI. The 10,000-box scene checks Release's time and
+  # memory; sanitized it alone takes 107 s, and smaller scenes run its code.
+  skip='_NOT_BUILT|^(package|schema|view|plots|cli|python)\.|Cli\.|^python_tests$|^DegenerateScenes\.TenThousandBoxesOnAFloor$'
 fi
 # detect_leaks: a leak is a finding too. halt_on_error with -fno-sanitize-recover
 # makes the first report fail its test.
