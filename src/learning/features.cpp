@@ -44,7 +44,7 @@ using LaneBits = std::int64_t __attribute__((vector_size(32)));
 // e^-x lane by lane for 0 <= x <= kMaxExponent, relative error below 2e-15: x = n ln 2 - r
 // with |r| <= ln 2 / 2, e^r by its Taylor series to r^13, 2^-n put into the exponent bits.
 // In place: Lanes passed by value would cross the ABI that -Wpsabi warns about.
-inline void expMinus(Lanes& x) {
+[[gnu::always_inline]] inline void expMinus(Lanes& x) {
   constexpr double kRoundShift = 0x1.8p52;  // t = y + this holds round(y) in its low mantissa bits
   constexpr double kLn2Hi = 0x1.62e42fefa3800p-1, kLn2Lo = 0x1.ef35793c76730p-45;
   const Lanes t = x * std::numbers::log2e + kRoundShift;
@@ -61,21 +61,21 @@ inline void expMinus(Lanes& x) {
 }  // namespace
 
 DbafCloud::DbafCloud(const Vec3List& cloud_W, double sigma) : sigma_(sigma), size_(cloud_W.size()) {
-  bin([&](std::size_t k) -> const Vec3& { return cloud_W[k]; });
+  bin([&](std::size_t k) -> const Vec3& { return cloud_W[k]; }, [&](std::size_t k) { return cloud_W[k].x(); });
 }
 
 DbafCloud::DbafCloud(const std::vector<LabelledPoint>& cloud, const Mat3& R_W, double sigma)
     : sigma_(sigma), size_(cloud.size()) {
-  bin([&](std::size_t k) { return rotatedPoint(R_W, cloud[k]); });
+  bin([&](std::size_t k) { return rotatedPoint(R_W, cloud[k]); }, [&](std::size_t k) { return rotatedX(R_W, cloud[k]); });
 }
 
-template <class PointAt>
-void DbafCloud::bin(PointAt point) {
+template <class PointAt, class XAt>
+void DbafCloud::bin(PointAt point, XAt x_of) {
   if (!(sigma_ > 0 && std::isfinite(sigma_))) throw std::invalid_argument("DBAF: sigma must be a positive distance");
   if (size_ == 0) return;
-  double lo = point(0).x(), hi = lo;
+  double lo = x_of(0), hi = lo;
   for (std::size_t k = 0; k < size_; ++k) {
-    const double x = point(k).x();
+    const double x = x_of(k);
     lo = std::min(lo, x), hi = std::max(hi, x);
   }
   if (!std::isfinite(lo) || !std::isfinite(hi)) throw std::invalid_argument("DBAF: the cloud has a point that is not finite");
@@ -83,9 +83,9 @@ void DbafCloud::bin(PointAt point) {
   slab_width_ = std::max(kSlabSigmas * sigma_, (hi - lo) / (kMaxSlabs - 1));
   const int slabs = static_cast<int>((hi - lo) / slab_width_) + 1;
   // Computed twice rather than kept: a list of 300k slab numbers is 300 fresh pages.
-  const auto slab_of = [&](const Vec3& p) { return std::min(static_cast<int>((p.x() - lo) / slab_width_), slabs - 1); };
+  const auto slab_of = [&](double x) { return std::min(static_cast<int>((x - lo) / slab_width_), slabs - 1); };
   std::vector<std::size_t> count(slabs, 0);
-  for (std::size_t k = 0; k < size_; ++k) ++count[slab_of(point(k))];
+  for (std::size_t k = 0; k < size_; ++k) ++count[slab_of(x_of(k))];
   // Each slab starts on a multiple of 4 and is padded with far points: whole lanes only.
   slab_start_.assign(slabs + 1, 0);
   for (int b = 0; b < slabs; ++b) slab_start_[b + 1] = slab_start_[b] + (count[b] + 3) / 4 * 4;
@@ -96,42 +96,66 @@ void DbafCloud::bin(PointAt point) {
   std::vector<std::size_t> next(slab_start_.begin(), slab_start_.end() - 1);
   for (std::size_t k = 0; k < size_; ++k) {  // cloud order within a slab
     const Vec3 p = point(k);
-    const std::size_t at = next[slab_of(p)]++;
+    const std::size_t at = next[slab_of(x_of(k))]++;  // as counted, whatever the bits
     x_[at] = p.x();
     y_[at] = p.y();
     z_[at] = p.z();
   }
 }
 
-// Cloned for AVX2 (the same IEEE operations on wider registers, no FMA: the same bits).
-__attribute__((target_clones("avx2", "default")))
+namespace {
+
+// What DbafCloud::operator() sums over: the slabs within reach of one point.
+struct SlabSum {
+  double inv_two_var, reach, x0, slab_width;
+  const std::vector<std::size_t>& slab_start;
+  const double *x, *y, *z;
+
+  // The sum of e^-(|cp - p|^2 / 2 sigma^2) over the points within reach, four lanes at a time.
+  [[gnu::always_inline]] inline double operator()(const Vec3& cp) const {
+    const int last = static_cast<int>(slab_start.size()) - 2;
+    const auto slab = [&](double at) {
+      return std::clamp(static_cast<int>(std::floor((at - x0) / slab_width)), 0, last);
+    };
+    Lanes sum = {0, 0, 0, 0};
+    if (cp.x() + reach >= x0 && cp.x() - reach <= x0 + slab_width * (last + 1)) {
+      const Lanes cut = {kMaxExponent, kMaxExponent, kMaxExponent, kMaxExponent};
+      for (std::size_t k = slab_start[slab(cp.x() - reach)], end = slab_start[slab(cp.x() + reach) + 1]; k < end;
+           k += 4) {
+        Lanes px, py, pz;
+        std::memcpy(&px, x + k, sizeof px);
+        std::memcpy(&py, y + k, sizeof py);
+        std::memcpy(&pz, z + k, sizeof pz);
+        const Lanes dx = cp.x() - px, dy = cp.y() - py, dz = cp.z() - pz;
+        const Lanes e = (dx * dx + dy * dy + dz * dz) * inv_two_var;
+        const LaneBits inside = e < cut;
+        Lanes term = reinterpret_cast<Lanes>((reinterpret_cast<LaneBits>(e) & inside) |
+                                             (reinterpret_cast<LaneBits>(cut) & ~inside));
+        expMinus(term);
+        sum += reinterpret_cast<Lanes>(reinterpret_cast<LaneBits>(term) & inside);
+      }
+    }
+    return (sum[0] + sum[1]) + (sum[2] + sum[3]);
+  }
+};
+
+// Compiled twice: for AVX2 (the same IEEE operations on wider registers, no FMA:
+// the same bits) and for any x86-64, chosen at run time. Dispatched by hand, not
+// by target_clones, which Clang emits under a name that callers in other files
+// do not see.
+__attribute__((target("avx2"))) double slabSumAvx2(const SlabSum& sum, const Vec3& cp) { return sum(cp); }
+double slabSumAnyCpu(const SlabSum& sum, const Vec3& cp) { return sum(cp); }
+
+}  // namespace
+
 double DbafCloud::operator()(const Vec3& cp) const {
   if (size_ == 0) return 0.0;
-  const double inv_two_var = 1.0 / (2.0 * sigma_ * sigma_), reach = kCutoffSigmas * sigma_;
-  const int last = static_cast<int>(slab_start_.size()) - 2;
-  const auto slab = [&](double x) {
-    return std::clamp(static_cast<int>(std::floor((x - x0_) / slab_width_)), 0, last);
-  };
-  Lanes sum = {0, 0, 0, 0};
-  if (cp.x() + reach >= x0_ && cp.x() - reach <= x0_ + slab_width_ * (last + 1)) {
-    const Lanes cut = {kMaxExponent, kMaxExponent, kMaxExponent, kMaxExponent};
-    for (std::size_t k = slab_start_[slab(cp.x() - reach)], end = slab_start_[slab(cp.x() + reach) + 1]; k < end;
-         k += 4) {
-      Lanes px, py, pz;
-      std::memcpy(&px, &x_[k], sizeof px);
-      std::memcpy(&py, &y_[k], sizeof py);
-      std::memcpy(&pz, &z_[k], sizeof pz);
-      const Lanes dx = cp.x() - px, dy = cp.y() - py, dz = cp.z() - pz;
-      const Lanes x = (dx * dx + dy * dy + dz * dz) * inv_two_var;
-      const LaneBits inside = x < cut;
-      Lanes term = reinterpret_cast<Lanes>((reinterpret_cast<LaneBits>(x) & inside) |
-                                           (reinterpret_cast<LaneBits>(cut) & ~inside));
-      expMinus(term);
-      sum += reinterpret_cast<Lanes>(reinterpret_cast<LaneBits>(term) & inside);
-    }
-  }
+  static const bool avx2 = __builtin_cpu_supports("avx2");
+  const SlabSum sum{1.0 / (2.0 * sigma_ * sigma_), kCutoffSigmas * sigma_, x0_, slab_width_, slab_start_,
+                    x_.data(), y_.data(), z_.data()};
+  const double total = avx2 ? slabSumAvx2(sum, cp) : slabSumAnyCpu(sum, cp);
   const double norm = std::pow(2.0 * std::numbers::pi * sigma_ * sigma_, 1.5);
-  return ((sum[0] + sum[1]) + (sum[2] + sum[3])) / (norm * static_cast<double>(size_));
+  return total / (norm * static_cast<double>(size_));
 }
 
 double dbaf(const Vec3& cp, const Vec3List& cloud_W, double sigma) { return DbafCloud(cloud_W, sigma)(cp); }

@@ -1,6 +1,7 @@
 // The cloud a scene file names: read relative to the scene's folder, turned into
 // the internal z-up frame, the rays without a return left out.
 #include <unpile/core/error.hpp>
+#include <unpile/core/random.hpp>
 #include <unpile/sensing/scene_cloud.hpp>
 
 #include <gtest/gtest.h>
@@ -21,6 +22,20 @@ TEST(CloudInWorld, TheFilesUpBecomesPlusZ) {
   EXPECT_TRUE(points[0].isApprox(Vec3(0, 0, 2), 1e-12));  // the file's y (up) is our z
   EXPECT_NEAR(points[1].norm(), 1.0, 1e-12);              // a rotation
   EXPECT_NEAR(points[1].z(), 0.0, 1e-12);                 // horizontal stays horizontal
+}
+
+// DbafCloud bins a file's points by rotatedX and stores rotatedPoint: the two
+// must agree to the bit, or a point would land in another slab than the list's.
+TEST(RotatedPoint, ItsXAloneHasTheSameBits) {
+  Random random(5);
+  for (int r = 0; r < 200; ++r) {
+    const Mat3 R = random.rotation().toRotationMatrix();
+    for (int k = 0; k < 500; ++k) {
+      const LabelledPoint p{static_cast<float>(random.uniform(-20, 20)), static_cast<float>(random.uniform(-20, 20)),
+                            static_cast<float>(random.uniform(-20, 20)), 0};
+      ASSERT_EQ(rotatedX(R, p), rotatedPoint(R, p).x()) << r << " " << k;
+    }
+  }
 }
 
 TEST(ReadSceneCloud, ReadsTheNamedFileBesideTheSceneWithoutMissingReturns) {

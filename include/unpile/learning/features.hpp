@@ -46,8 +46,10 @@ class DbafCloud {
   double operator()(const Vec3& cp) const;
 
  private:
-  template <class PointAt>
-  void bin(PointAt point);  // point(k) is the k-th of size_ points in W
+  // point(k) is the k-th of size_ points in W and x_of(k) its x, the same bits:
+  // the passes that find the range and count the slabs need only x.
+  template <class PointAt, class XAt>
+  void bin(PointAt point, XAt x_of);
   double sigma_;
   std::size_t size_;  // points of the cloud
   double x0_ = 0.0, slab_width_ = 1.0;

@@ -11,6 +11,11 @@ namespace unpile {
 
 // A cloud file's point rotated by R (cloudInWorld and DbafCloud share it, so the same bits).
 inline Vec3 rotatedPoint(const Mat3& R, const LabelledPoint& p) { return R * Vec3(p.x, p.y, p.z); }
+// Its x alone, the same bits: Eigen sums each row of the product from the left,
+// without fused operations (tests/sensing/scene_cloud_test.cpp checks the bits).
+inline double rotatedX(const Mat3& R, const LabelledPoint& p) {
+  return R(0, 0) * double(p.x) + R(0, 1) * double(p.y) + R(0, 2) * double(p.z);
+}
 
 // The points of a cloud file (in the scene file's frame) in the internal z-up frame.
 Vec3List cloudInWorld(const SceneDocument& doc, const std::vector<LabelledPoint>& cloud);
