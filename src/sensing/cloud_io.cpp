@@ -6,9 +6,9 @@
 #include <array>
 #include <bit>
 #include <cctype>
+#include <cerrno>
 #include <charconv>
 #include <cstring>
-#include <fstream>
 #include <limits>
 #include <stdexcept>
 
@@ -22,32 +22,48 @@ namespace {
 
 static_assert(std::endian::native == std::endian::little, "binary clouds are written little endian");
 
-// A regular file's bytes mapped read-only for reading it once; not mapped()
-// when the file cannot be mapped (not a regular file, empty, ...).
-class MappedFile {
+// A cloud file's bytes, from one descriptor: mapped read-only when it is a
+// regular file (the kernel hands over the page cache's pages, where a copy of a
+// 300k-point cloud cost `decide` 1200 fresh pages, page faults being dear in
+// virtual machines, and the copy itself); read in pieces otherwise (a pipe, a
+// FIFO, an empty file), from the same descriptor, so a FIFO's writer is not lost
+// to a second open. A regular file truncated by another process while it is
+// being decoded faults the mapping (SIGBUS): the price of not copying it.
+class CloudFileBytes {
  public:
-  explicit MappedFile(const std::string& path) {
-    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-    if (fd < 0) return;
+  explicit CloudFileBytes(const std::string& path) : fd_(::open(path.c_str(), O_RDONLY | O_CLOEXEC)) {
+    if (fd_ < 0) throw std::runtime_error("point cloud: cannot open " + path);
     struct stat status {};
-    if (::fstat(fd, &status) == 0 && S_ISREG(status.st_mode) && status.st_size > 0) {
-      size_ = static_cast<std::size_t>(status.st_size);
-      data_ = ::mmap(nullptr, size_, PROT_READ, MAP_PRIVATE, fd, 0);
-      if (data_ == MAP_FAILED) data_ = nullptr;
+    if (::fstat(fd_, &status) == 0 && S_ISREG(status.st_mode) && status.st_size > 0) {
+      void* data = ::mmap(nullptr, static_cast<std::size_t>(status.st_size), PROT_READ, MAP_PRIVATE, fd_, 0);
+      if (data != MAP_FAILED) {
+        mapped_ = {static_cast<const char*>(data), static_cast<std::size_t>(status.st_size)};
+        return;
+      }
     }
-    ::close(fd);
+    std::array<char, 1 << 16> chunk;
+    while (true) {
+      const ssize_t got = ::read(fd_, chunk.data(), chunk.size());
+      if (got > 0) read_.append(chunk.data(), static_cast<std::size_t>(got));
+      else if (got == 0) break;
+      else if (errno != EINTR) {
+        ::close(fd_);
+        throw std::runtime_error("point cloud: cannot read " + path + ": " + std::strerror(errno));
+      }
+    }
   }
-  ~MappedFile() {
-    if (data_) ::munmap(data_, size_);
+  ~CloudFileBytes() {
+    if (!mapped_.empty()) ::munmap(const_cast<char*>(mapped_.data()), mapped_.size());
+    ::close(fd_);
   }
-  MappedFile(const MappedFile&) = delete;
-  MappedFile& operator=(const MappedFile&) = delete;
-  bool mapped() const { return data_ != nullptr; }
-  std::string_view bytes() const { return {static_cast<const char*>(data_), size_}; }
+  CloudFileBytes(const CloudFileBytes&) = delete;
+  CloudFileBytes& operator=(const CloudFileBytes&) = delete;
+  std::string_view bytes() const { return mapped_.empty() ? std::string_view(read_) : mapped_; }
 
  private:
-  void* data_ = nullptr;
-  std::size_t size_ = 0;
+  int fd_;
+  std::string_view mapped_;
+  std::string read_;
 };
 
 std::string lower(std::string s) {
@@ -174,16 +190,8 @@ Cloud decodeCloud(std::string_view bytes, CloudFormat format) {
 }
 
 Cloud readCloud(const std::string& path) {
-  // Mapped, not copied: the kernel hands over the page cache's pages, where a
-  // copy of a 300k-point cloud cost `decide` 1200 fresh pages (page faults are
-  // dear in virtual machines) and the copy itself.
-  if (const MappedFile mapped(path); mapped.mapped()) return decodeCloud(mapped.bytes(), cloudFormatFromPath(path));
-  std::ifstream in(path, std::ios::binary);  // a pipe, or an empty file: read in pieces
-  if (!in) throw std::runtime_error("point cloud: cannot open " + path);
-  std::string bytes;
-  std::array<char, 1 << 16> chunk;
-  while (in.read(chunk.data(), chunk.size()) || in.gcount() > 0) bytes.append(chunk.data(), in.gcount());
-  return decodeCloud(bytes, cloudFormatFromPath(path));
+  const CloudFileBytes file(path);
+  return decodeCloud(file.bytes(), cloudFormatFromPath(path));
 }
 
 }  // namespace unpile

@@ -6,8 +6,15 @@
 
 #include <cmath>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <limits>
 #include <stdexcept>
+#include <thread>
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 namespace unpile {
 namespace {
@@ -40,6 +47,44 @@ TEST(CloudIo, RoundTripsInEveryFormat) {
         EXPECT_EQ(back[k].label, points[k].label);
       }
     }
+}
+
+// A regular file is mapped, anything else read from the same descriptor: a FIFO
+// is opened once, so its writer keeps its reader, and a folder is named.
+TEST(CloudIo, ReadsRegularFilesFifosAndNamesWhatItCannotRead) {
+  const auto points = samplePoints();
+  const std::string bytes = encodeCloud(points, CloudFormat::pcd, true, CloudHeader{});
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("unpile-cloud-io-" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::string file = (dir / "cloud.pcd").string(), fifo = (dir / "fifo.pcd").string();
+  std::ofstream(file, std::ios::binary) << bytes;
+  EXPECT_EQ(readCloud(file).points.size(), points.size());
+
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  std::thread writer([&] {
+    const int fd = ::open(fifo.c_str(), O_WRONLY);  // waits for the reader
+    for (std::size_t at = 0; fd >= 0 && at < bytes.size();) {
+      const ssize_t put = ::write(fd, bytes.data() + at, std::min<std::size_t>(7, bytes.size() - at));
+      if (put <= 0) break;
+      at += static_cast<std::size_t>(put);
+    }
+    if (fd >= 0) ::close(fd);
+  });
+  std::vector<LabelledPoint> through_fifo;
+  EXPECT_NO_THROW(through_fifo = readCloud(fifo).points);
+  writer.join();
+  ASSERT_EQ(through_fifo.size(), points.size());
+  EXPECT_EQ(through_fifo[1].y, points[1].y);
+
+  try {
+    readCloud(dir.string());
+    ADD_FAILURE() << "a folder read as a cloud";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot read " + dir.string()), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(readCloud((dir / "missing.pcd").string()), std::runtime_error);
+  std::filesystem::remove_all(dir);
 }
 
 TEST(CloudIo, PcdHeaderFollowsPcl) {
