@@ -1,4 +1,5 @@
 // The evaluate report and its CSV tables (docs/format.md, "evaluate report").
+#include <unpile/core/csv.hpp>
 #include <unpile/core/decimal.hpp>
 #include <unpile/evaluation/evaluation.hpp>
 
@@ -7,15 +8,6 @@
 
 namespace unpile {
 namespace {
-
-// A text cell as RFC 4180 writes it: quoted when it holds a comma, a quote or a
-// line end (a model path may), its quotes doubled.
-std::string csvField(const std::string& text) {
-  if (text.find_first_of(",\"\r\n") == std::string::npos) return text;
-  std::string quoted = "\"";
-  for (char c : text) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return quoted + "\"";
-}
 
 std::vector<std::string> kindsOf(const std::vector<HeldOutSet>& sets) {
   std::vector<std::string> kinds = {"all"};

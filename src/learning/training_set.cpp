@@ -1,4 +1,5 @@
 // Incomplete detections, their pair rows, and the dataset CSV (thesis §5.5.1).
+#include <unpile/core/csv.hpp>
 #include <unpile/core/decimal.hpp>
 #include <unpile/core/error.hpp>
 #include <unpile/learning/training_set.hpp>
@@ -11,15 +12,6 @@
 
 namespace unpile {
 namespace {
-
-std::vector<std::string> splitCsv(const std::string& line) {
-  std::vector<std::string> cells;
-  std::string cell;
-  std::istringstream in(line);
-  while (std::getline(in, cell, ',')) cells.push_back(cell);
-  if (!line.empty() && line.back() == ',') cells.emplace_back();
-  return cells;
-}
 
 // Leading columns before the features, and the label after them.
 const std::vector<std::string>& leadingColumns() {
@@ -85,7 +77,8 @@ std::string csvHeader() {
 }
 
 std::string csvLine(const TrainingRow& row, const FeatureOptions& options) {
-  std::string line = row.pile + "," + row.kind + "," + std::to_string(row.set) + "," + row.x + "," + row.y + "," +
+  std::string line = csvField(row.pile) + "," + csvField(row.kind) + "," + std::to_string(row.set) + "," +
+                     csvField(row.x) + "," + csvField(row.y) + "," +
                      shortestDecimal(options.sigma) + "," + shortestDecimal(options.d) + ",";
   for (double v : row.features) line += shortestDecimal(v) + ",";
   return line + std::to_string(row.label) + "\n";
@@ -98,12 +91,14 @@ TrainingTable readTrainingCsv(const std::string& path) {
   if (!std::getline(in, line) || line + "\n" != csvHeader())
     throw InputError(path, "", "", "line 1: not an unpile dataset header (expected " +
                                        csvHeader().substr(0, csvHeader().size() - 1) + ")");
-  const std::vector<std::string> columns = splitCsv(csvHeader().substr(0, csvHeader().size() - 1));
+  std::vector<std::string> columns, cells;
+  std::istringstream header(csvHeader());
+  int header_lines = 0;
+  readCsvRecord(header, columns, header_lines);
   TrainingTable table;
   const std::size_t lead = leadingColumns().size();
-  for (int line_number = 2; std::getline(in, line); ++line_number) {
-    if (line.empty()) continue;
-    const std::vector<std::string> cells = splitCsv(line);
+  for (int line_number = 2, lines = 1; readCsvRecord(in, cells, lines); line_number = lines + 1) {
+    if (cells.size() == 1 && cells[0].empty()) continue;
     const std::string where = "line " + std::to_string(line_number) + ": ";
     if (cells.size() != columns.size())
       throw InputError(path, "", "", where + std::to_string(cells.size()) + " columns, expected " +

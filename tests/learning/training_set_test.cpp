@@ -97,6 +97,28 @@ TEST_F(Csv, RowsReadBackBitForBit) {
   EXPECT_EQ(table.options.d, 0.3);
 }
 
+// Object ids and pile names are free text: a comma, a quote or a line end in
+// one is quoted (RFC 4180) and reads back as written, and the line numbers of
+// the rows after it still count the file's lines.
+TEST_F(Csv, IdsWithCommasQuotesAndLineEndsReadBack) {
+  TrainingRow odd{"pile, \"the first\"", "box", 1, "B,1", "two\nlines", {}, 0};
+  TrainingRow plain{"p", "box", 2, "A", "B", {}, 1};
+  plain.features[3] = 7.5;  // bb_ymin
+  const std::string text = csvHeader() + csvLine(odd, FeatureOptions{}) + csvLine(plain, FeatureOptions{});
+  EXPECT_NE(text.find("\"pile, \"\"the first\"\"\",box,1,\"B,1\",\"two\nlines\","), std::string::npos) << text;
+  write(text);
+  const TrainingTable table = readTrainingCsv(path_.string());
+  ASSERT_EQ(table.rows.size(), 2u);
+  EXPECT_EQ(table.rows[0].pile, odd.pile);
+  EXPECT_EQ(table.rows[0].x, odd.x);
+  EXPECT_EQ(table.rows[0].y, odd.y);
+  EXPECT_EQ(table.rows[1].x, "A");
+  std::string bad = csvLine(plain, FeatureOptions{});
+  bad.replace(bad.find("7.5"), 3, "zz");
+  const std::string message = expectError(csvHeader() + csvLine(odd, FeatureOptions{}) + bad);
+  EXPECT_NE(message.find("field 'bb_ymin': line 4: 'zz'"), std::string::npos) << message;
+}
+
 TEST_F(Csv, BadInputNamesTheFileLineAndColumn) {
   TrainingRow row{"p", "box", 0, "A", "B", {}, 0};
   row.features[3] = 7.5;  // bb_ymin
