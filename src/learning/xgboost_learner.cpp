@@ -22,6 +22,9 @@ void check(int status) {
 // through the rest of `decide` (15 ms of its 115). So the loop gets one thread.
 // The OpenMP runtime is XGBoost's own, found where its library brought it in
 // (unpile uses none itself; none at all in an XGBoost built without OpenMP).
+// omp_set_num_threads sets the nthreads-var of the calling thread's task only
+// (OpenMP 5.0 §2.4: its scope is the data environment), so a model loading on
+// another thread, or any other OpenMP user, keeps its own thread count.
 class OneOpenMpThread {
  public:
   OneOpenMpThread()
