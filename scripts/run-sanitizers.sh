@@ -35,15 +35,17 @@ else
   for h in "${harnesses[@]}"; do targets+=(fuzz_replay_"$h" fuzz_"$h"); done
   cmake -S . -B build-sanitize -DUNPILE_TESTS_BUILD_CLI=OFF  # the tests that run the CLI are left out below
   cmake --build build-sanitize -j"$jobs" --target "${targets[@]}"
-  # *Cli.* tests run the CLI. The 10,000-box scene checks Release's time and
-  # memory; sanitized it alone takes 107 s, and smaller scenes run its code.
-  skip='_NOT_BUILT|^(package|schema|view|plots|cli|python)\.|Cli\.|^python_tests$|^DegenerateScenes\.TenThousandBoxesOnAFloor$'
+  # *Cli.* tests run the CLI.
+  skip='_NOT_BUILT|^(package|schema|view|plots|cli|python)\.|Cli\.|^python_tests$'
 fi
 # detect_leaks: a leak is a finding too. halt_on_error with -fno-sanitize-recover
 # makes the first report fail its test.
 export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
-ctest --test-dir build-sanitize --output-on-failure -j"$jobs" --timeout 900 -E "$skip"
+# Label "scale": scenes at the format's limits that check Release's time and
+# memory; sanitized the 10,000-box one alone takes 107 s, and smaller scenes run
+# their code.
+ctest --test-dir build-sanitize --output-on-failure -j"$jobs" --timeout 900 -E "$skip" -LE scale
 
 # Fuzzing: each harness starts from its corpus and runs for a bounded time, as
 # many at once as there are cores; a crash, a leak, a sanitizer report or a
