@@ -124,6 +124,11 @@ std::unique_ptr<Classifier> trainBoosted(const nlohmann::json& params, const std
 }
 
 std::unique_ptr<Classifier> loadBoosted(const std::string& payload) {
+  // unpile writes UBJSON, an object: '{' first. Anything else would go to XGBoost's
+  // legacy binary reader, which takes a length from the bytes and allocates it
+  // (8.7e18 bytes for a payload of 'x': a clean error in Release, where XGBoost
+  // catches the bad_alloc, but an abort under AddressSanitizer).
+  if (payload.empty() || payload.front() != '{') throw std::runtime_error("not an XGBoost model");
   auto booster = std::make_unique<Booster>(nullptr, 0);
   try {
     const OneOpenMpThread one;

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "../common/sanitized.hpp"
 #include "cli_fixture.hpp"
 
 #include <sys/resource.h>
@@ -89,6 +90,7 @@ TEST_F(Cli, RefineSettleWithoutAFloorLeavesTheBoxesAndNamesThem) {
 // memory grows with --max-nodes, not with every child generated (which passed
 // 4 GB at --max-nodes 500). Measured as the child's peak resident size.
 TEST_F(Cli, AStarMemoryIsBoundedByItsNodeBudget) {
+  if (unpile::test::kAddressSanitized) GTEST_SKIP() << "peak memory is measured on an uninstrumented build";
   std::mt19937 random(3);
   std::uniform_real_distribution<double> across(-1.0, 1.0), up(0.2, 1.2);
   json scene = {{"objects", json::array()}};
