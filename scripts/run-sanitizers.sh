@@ -21,7 +21,6 @@ cxx="${UNPILE_SANITIZE_CXX:-clang++-14}"
 harnesses=(scene_reader hull sat contacts statics cloud_reader)
 command -v "$cxx" >/dev/null || { echo "run-sanitizers: needs $cxx (scripts/install-deps.sh installs clang-14)" >&2; exit 1; }
 cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O1" -DCMAKE_CXX_FLAGS="-fno-omit-frame-pointer" \
-  -DUNPILE_TEST_OPTIMIZATION=-O0 \
   -DCMAKE_CXX_COMPILER="$cxx" -DUNPILE_BUILD_FUZZERS=ON -DUNPILE_BUILD_PYTHON=OFF -DUNPILE_BUILD_BENCHMARKS=OFF \
   ${CMAKE_CXX_COMPILER_LAUNCHER:+-DCMAKE_CXX_COMPILER_LAUNCHER=$CMAKE_CXX_COMPILER_LAUNCHER}
 if [ "${1:-}" = "--all" ]; then

@@ -1,18 +1,16 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# The code under test is the library's, optimised as configured. The test
-# bodies themselves (gtest's macros, Eigen expressions) took more than half of a
-# Release build at -O3 and compile a quarter faster at -O1 (docs/hardening.md);
-# the sanitized build takes -O0, where Clang with ASan compiles them 40% faster.
-set(UNPILE_TEST_OPTIMIZATION "-O1" CACHE STRING "optimisation of the test programs' own code in optimised builds")
-
 # One test program per module; each test file mirrors a source file.
 function(unpile_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main)
-  target_compile_options(${name} PRIVATE $<$<CONFIG:Release,RelWithDebInfo>:${UNPILE_TEST_OPTIMIZATION}>)
+  # The code under test is the library's, optimised as configured. The test
+  # bodies themselves (gtest's macros, Eigen expressions) took more than half of
+  # a Release build at -O3 and compile a quarter faster at -O1 (docs/hardening.md).
+  # Not -O0: their brute-force references (SAT, contacts) then run 4-10 times slower.
+  target_compile_options(${name} PRIVATE $<$<CONFIG:Release,RelWithDebInfo>:-O1>)
   target_compile_definitions(${name} PRIVATE UNPILE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
                                              UNPILE_BINARY="$<TARGET_FILE:unpile_cli>")
   if(UNPILE_TESTS_BUILD_CLI)
