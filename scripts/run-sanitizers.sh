@@ -7,7 +7,8 @@
 #
 #   scripts/run-sanitizers.sh          the library's test programs, the fuzz corpora
 #                                      replayed, each harness fuzzed; the CLI is not built
-#   scripts/run-sanitizers.sh --all    every C++ test program, the CLI's included, then the fuzzing
+#   scripts/run-sanitizers.sh --all    the whole suite (the CLI's tests included) but the package
+#                                      tests and the scale label, then the fuzzing
 #
 # UNPILE_FUZZ_SECONDS: how long each harness is fuzzed (default 30; 0: none).
 # .ci/run calls the default after the main tests. The Python module, the
@@ -26,7 +27,9 @@ cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEAS
 if [ "${1:-}" = "--all" ]; then
   cmake -S . -B build-sanitize -DUNPILE_TESTS_BUILD_CLI=ON
   cmake --build build-sanitize -j"$jobs"
-  skip='^(package|schema|python|cli)\.|^python_tests$'
+  # The package tests build a consumer with CMake; the Python module's cannot
+  # load the sanitizer runtime into the interpreter (and are not built).
+  skip='^package\.'
 else
   # The library's test programs, the corpus replays and the fuzzers; the CLI,
   # Bullet's simulations, the learners and the exchange formats are left to --all.
