@@ -46,9 +46,9 @@ class CloudFileBytes {
       const ssize_t got = ::read(fd_, chunk.data(), chunk.size());
       if (got > 0) read_.append(chunk.data(), static_cast<std::size_t>(got));
       else if (got == 0) break;
-      else if (errno != EINTR) {
+      else if (const int error = errno; error != EINTR) {
         ::close(fd_);
-        throw std::runtime_error("point cloud: cannot read " + path + ": " + std::strerror(errno));
+        throw std::runtime_error("point cloud: cannot read " + path + ": " + std::strerror(error));
       }
     }
   }
