@@ -5,7 +5,7 @@
 # (-DUNPILE_BUILD_FUZZERS=ON), where any finding aborts the test or the fuzzer
 # that made it and so fails the run.
 #
-#   scripts/run-sanitizers.sh          the library's test programs, the fuzz corpora
+#   scripts/run-sanitizers.sh          every module's test program, the fuzz corpora
 #                                      replayed, each harness fuzzed; the CLI is not built
 #   scripts/run-sanitizers.sh --all    the whole suite (the CLI's tests included) but the package
 #                                      tests and the scale label, then the fuzzing
@@ -31,10 +31,11 @@ if [ "${1:-}" = "--all" ]; then
   # load the sanitizer runtime into the interpreter (and are not built).
   skip='^package\.'
 else
-  # The library's test programs, the corpus replays and the fuzzers; the CLI,
-  # Bullet's simulations, the learners and the exchange formats are left to --all.
+  # Every module's test program, the corpus replays and the fuzzers; the CLI
+  # and the tests that run it are left to --all.
   targets=(core_tests geometry_tests scene_tests io_tests refine_tests contacts_tests statics_tests
-           decision_tests sensing_tests worlds_tests)
+           decision_tests sensing_tests worlds_tests simulation_tests learning_tests evaluation_tests
+           exchange_tests)
   for h in "${harnesses[@]}"; do targets+=(fuzz_replay_"$h" fuzz_"$h"); done
   cmake -S . -B build-sanitize -DUNPILE_TESTS_BUILD_CLI=OFF  # the tests that run the CLI are left out below
   cmake --build build-sanitize -j"$jobs" --target "${targets[@]}"
