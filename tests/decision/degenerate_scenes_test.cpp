@@ -1,7 +1,7 @@
 // Degenerate scenes (issue 13, docs/format.md "Limits"): slivers at the smallest
 // size the reader allows, exactly touching edges and corners, identical objects
-// at one pose, a coplanar stack of 50. Each gives the answer its geometry
-// implies. The largest scenes are in tests/scale.
+// at one pose, a coplanar stack of 50, a hull of 10^5 points. Each gives the
+// answer its geometry implies. The 10,000-box floor is in tests/scale.
 #include <unpile/contacts/contacts.hpp>
 #include <unpile/decision/decision.hpp>
 #include <unpile/io/limits.hpp>
@@ -11,6 +11,8 @@
 #include "../common/test_scenes.hpp"
 
 #include <map>
+#include <numbers>
+#include <random>
 #include <set>
 #include <string>
 #include <vector>
@@ -113,6 +115,25 @@ TEST(DegenerateScenes, CoplanarStackOfFiftySupportsEverythingAbove) {
   ASSERT_EQ(a.decision.objects.size(), static_cast<size_t>(kBoxes));
   for (int i = 0; i < kBoxes; ++i) EXPECT_EQ(a.decision.objects[i].cost, kBoxes - 1 - i) << i;
   EXPECT_EQ(a.decision.safest_ids, std::vector<std::string>{"s49"});
+}
+
+// The hull of 10^5 points on a sphere: built in a bounded time (linear-time
+// distinct axes), close to the sphere, with exact support points.
+TEST(DegenerateScenes, HullOfAHundredThousandPoints) {
+  std::mt19937_64 random(5);
+  std::normal_distribution<double> normal;
+  Vec3List points;
+  for (int i = 0; i < 100000; ++i) points.push_back(Vec3(normal(random), normal(random), normal(random)).normalized());
+  const ConvexPolyhedron hull = ConvexPolyhedron::hull(points);
+  EXPECT_GT(hull.vertices().size(), 90000u);
+  EXPECT_NEAR(hull.volume(), 4.0 / 3.0 * std::numbers::pi, 1e-3);
+  EXPECT_EQ(static_cast<long>(hull.vertices().size()) - static_cast<long>(hull.edges().size()) +
+                static_cast<long>(hull.faces().size()), 2);
+  for (const Vec3& d : {Vec3(1, 0, 0), Vec3(0.3, -0.5, 0.8), Vec3(-1, -1, -1)}) {
+    double best = -1e300;
+    for (const Vec3& p : hull.vertices()) best = std::max(best, d.dot(p));
+    EXPECT_EQ(d.dot(hull.vertices()[hull.support(d)]), best);
+  }
 }
 
 }  // namespace
