@@ -8,7 +8,6 @@
 #include <charconv>
 #include <cmath>
 #include <fstream>
-#include <sstream>
 
 namespace unpile {
 namespace {
@@ -69,11 +68,22 @@ std::vector<TrainingRow> setRows(const std::string& pile, const std::string& kin
   return rows;
 }
 
+namespace {
+
+// Every column in order: the leading ones, the features, the label.
+std::vector<std::string> datasetColumns() {
+  std::vector<std::string> columns = leadingColumns();
+  for (const std::string& c : pairFeatureNames()) columns.push_back(c);
+  columns.push_back("label");
+  return columns;
+}
+
+}  // namespace
+
 std::string csvHeader() {
   std::string line;
-  for (const std::string& c : leadingColumns()) line += c + ",";
-  for (const std::string& c : pairFeatureNames()) line += c + ",";
-  return line + "label\n";
+  for (const std::string& c : datasetColumns()) line += (line.empty() ? "" : ",") + c;
+  return line + "\n";
 }
 
 std::string csvLine(const TrainingRow& row, const FeatureOptions& options) {
@@ -91,10 +101,8 @@ TrainingTable readTrainingCsv(const std::string& path) {
   if (!std::getline(in, line) || line + "\n" != csvHeader())
     throw InputError(path, "", "", "line 1: not an unpile dataset header (expected " +
                                        csvHeader().substr(0, csvHeader().size() - 1) + ")");
-  std::vector<std::string> columns, cells;
-  std::istringstream header(csvHeader());
-  int header_lines = 0;
-  readCsvRecord(header, columns, header_lines);
+  const std::vector<std::string> columns = datasetColumns();
+  std::vector<std::string> cells;
   TrainingTable table;
   const std::size_t lead = leadingColumns().size();
   for (int line_number = 2, lines = 1; readCsvRecord(in, cells, lines); line_number = lines + 1) {
