@@ -20,9 +20,6 @@ option(UNPILE_BUILD_PYTHON "Build the Python module (pybind11, numpy)" ${PROJECT
 # libFuzzer programs for tests/fuzz (clang only; docs/hardening.md): everything is
 # built with coverage instrumentation, AddressSanitizer and UBSan.
 option(UNPILE_BUILD_FUZZERS "Build the libFuzzer harnesses of tests/fuzz (clang)" OFF)
-# Some test programs run the CLI, so each builds it first; OFF lets a build of
-# chosen test programs skip it (scripts/run-sanitizers.sh leaves those tests out).
-option(UNPILE_TESTS_BUILD_CLI "Build the CLI before each test program" ON)
 if(UNPILE_BUILD_FUZZERS)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "UNPILE_BUILD_FUZZERS needs clang (e.g. -DCMAKE_CXX_COMPILER=clang++-14)")

@@ -5,7 +5,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release > /dev/null
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DCMAKE_UNITY_BUILD=ON > /dev/null  # as scripts/run-tests.sh
 cmake --build build -j"$(nproc)" --target unpile_cli
 build/bin/unpile run examples/boxes20_detected.json --out build/boxes20_report.json
 echo

@@ -1,55 +1,34 @@
 #!/usr/bin/env bash
-# The C++ tests under AddressSanitizer and UndefinedBehaviorSanitizer, then a
-# bounded libFuzzer run of each harness (docs/hardening.md). One clang build
-# serves both: build-sanitize, -O1 with line tables, every target instrumented
-# (-DUNPILE_BUILD_FUZZERS=ON), where any finding aborts the test or the fuzzer
-# that made it and so fails the run.
-#
-#   scripts/run-sanitizers.sh          every module's test program, the fuzz corpora
-#                                      replayed, each harness fuzzed; the CLI is not built
-#   scripts/run-sanitizers.sh --all    the whole suite (the CLI's tests included) but the package
-#                                      tests and the scale label, then the fuzzing
+# The whole test suite under AddressSanitizer and UndefinedBehaviorSanitizer,
+# then a bounded libFuzzer run of each harness (docs/hardening.md). One clang
+# build serves both: build-sanitize, -O1 with line tables, every target
+# instrumented (-DUNPILE_BUILD_FUZZERS=ON), where any finding aborts the test or
+# the fuzzer that made it and so fails the run.
 #
 # UNPILE_FUZZ_SECONDS: how long each harness is fuzzed (default 30; 0: none).
-# .ci/run calls the default after the main tests. The Python module, the
-# benchmarks and the package tests are left out: they run the same library code
-# as the main suite, and the sanitizer runtime is not loaded into the Python
-# interpreter.
+# .ci/run calls it after the main tests. Left out: the package tests (they build
+# a consumer project with CMake); the tests labelled scale, scenes at the
+# format's limits that check Release's time and memory (sanitized, the
+# 10,000-box one alone takes 107 s; smaller scenes run the same code); and the
+# Python module and the benchmarks, which are not built: the sanitizer runtime
+# cannot be loaded into the Python interpreter, and the benchmarks run the
+# library code that the tests run.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs="$(nproc)"
 cxx="${UNPILE_SANITIZE_CXX:-clang++-14}"
 harnesses=(scene_reader hull sat contacts statics cloud_reader)
 command -v "$cxx" >/dev/null || { echo "run-sanitizers: needs $cxx (scripts/install-deps.sh installs clang-14)" >&2; exit 1; }
+# In unity batches, as scripts/run-tests.sh builds: less than half the time.
 cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O1" -DCMAKE_CXX_FLAGS="-fno-omit-frame-pointer" \
-  -DCMAKE_CXX_COMPILER="$cxx" -DUNPILE_BUILD_FUZZERS=ON -DUNPILE_BUILD_PYTHON=OFF -DUNPILE_BUILD_BENCHMARKS=OFF \
-  ${CMAKE_CXX_COMPILER_LAUNCHER:+-DCMAKE_CXX_COMPILER_LAUNCHER=$CMAKE_CXX_COMPILER_LAUNCHER}
-if [ "${1:-}" = "--all" ]; then
-  cmake -S . -B build-sanitize -DUNPILE_TESTS_BUILD_CLI=ON
-  cmake --build build-sanitize -j"$jobs"
-  # The package tests build a consumer with CMake; the Python module's cannot
-  # load the sanitizer runtime into the interpreter (and are not built).
-  skip='^package\.'
-else
-  # Every module's test program, the corpus replays and the fuzzers; the CLI
-  # and the tests that run it are left to --all.
-  targets=(core_tests geometry_tests scene_tests io_tests refine_tests contacts_tests statics_tests
-           decision_tests sensing_tests worlds_tests simulation_tests learning_tests evaluation_tests
-           exchange_tests)
-  for h in "${harnesses[@]}"; do targets+=(fuzz_replay_"$h" fuzz_"$h"); done
-  cmake -S . -B build-sanitize -DUNPILE_TESTS_BUILD_CLI=OFF  # the tests that run the CLI are left out below
-  cmake --build build-sanitize -j"$jobs" --target "${targets[@]}"
-  # *Cli.* tests run the CLI.
-  skip='_NOT_BUILT|^(package|schema|view|plots|cli|python)\.|Cli\.|^python_tests$'
-fi
+  -DCMAKE_CXX_COMPILER="$cxx" -DCMAKE_UNITY_BUILD=ON -DUNPILE_BUILD_FUZZERS=ON -DUNPILE_BUILD_PYTHON=OFF \
+  -DUNPILE_BUILD_BENCHMARKS=OFF ${CMAKE_CXX_COMPILER_LAUNCHER:+-DCMAKE_CXX_COMPILER_LAUNCHER=$CMAKE_CXX_COMPILER_LAUNCHER}
+cmake --build build-sanitize -j"$jobs"
 # detect_leaks: a leak is a finding too. halt_on_error with -fno-sanitize-recover
 # makes the first report fail its test.
 export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
-# Label "scale": scenes at the format's limits that check Release's time and
-# memory; sanitized the 10,000-box one alone takes 107 s, and smaller scenes run
-# their code.
-ctest --test-dir build-sanitize --output-on-failure -j"$jobs" --timeout 900 -E "$skip" -LE scale
+ctest --test-dir build-sanitize --output-on-failure -j"$jobs" --timeout 900 -E '^package\.' -LE scale
 
 # Fuzzing: each harness starts from its corpus and runs for a bounded time, as
 # many at once as there are cores; a crash, a leak, a sanitizer report or a

@@ -13,9 +13,7 @@ function(unpile_test name)
   target_compile_options(${name} PRIVATE $<$<CONFIG:Release,RelWithDebInfo>:-O1>)
   target_compile_definitions(${name} PRIVATE UNPILE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
                                              UNPILE_BINARY="$<TARGET_FILE:unpile_cli>")
-  if(UNPILE_TESTS_BUILD_CLI)
-    add_dependencies(${name} unpile_cli)
-  endif()
+  add_dependencies(${name} unpile_cli)  # some test programs run the CLI
   if(T_LABELS)
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${T_LABELS}")
   else()

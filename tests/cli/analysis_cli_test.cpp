@@ -15,10 +15,9 @@ namespace {
 
 using nlohmann::json;
 using unpile::test::Cli;
+using unpile::test::examplePath;
 using unpile::test::quote;
 using unpile::test::Result;
-
-std::string example(const std::string& name) { return std::string(UNPILE_TEST_DATA) + "/../../examples/" + name; }
 
 // The consistency every analysis report must have, whatever the pile.
 void expectNoSafeWithoutGrounds(const json& analysis) {
@@ -41,7 +40,7 @@ void expectNoSafeWithoutGrounds(const json& analysis) {
 // as given: no object is called safe, the plan stops at once and says why,
 // and every command still exits 0.
 TEST_F(Cli, PileThatCannotStandHasNoSafeObjectAndNoPlan) {
-  ASSERT_EQ(run("refine " + quote(example("boxes20_noisy.json")) + " --out refined.json").status, 0);
+  ASSERT_EQ(run("refine " + quote(examplePath("boxes20_noisy.json")) + " --out refined.json").status, 0);
   const Result a = run("analyze refined.json");
   ASSERT_EQ(a.status, 0) << a.err;
   const json analysis = a.outJson();
@@ -57,7 +56,7 @@ TEST_F(Cli, PileThatCannotStandHasNoSafeObjectAndNoPlan) {
   EXPECT_EQ(plan["outcome"], "cannot_stand");
   EXPECT_NE(plan["note"].get<std::string>().find("cannot stand"), std::string::npos);
 
-  const Result r = run("run " + quote(example("boxes20_noisy.json")));
+  const Result r = run("run " + quote(examplePath("boxes20_noisy.json")));
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find("none can be shown safe"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("cannot stand"), std::string::npos) << r.out;
@@ -66,7 +65,7 @@ TEST_F(Cli, PileThatCannotStandHasNoSafeObjectAndNoPlan) {
 // The README's path: refine (which settles by default, as run does), then
 // analyze, on the detected pile: it stands, and its safest objects are safe.
 TEST_F(Cli, RefinedDetectedPileStandsAndItsSafestAreSafe) {
-  ASSERT_EQ(run("refine " + quote(example("boxes20_detected.json")) + " --out refined.json").status, 0);
+  ASSERT_EQ(run("refine " + quote(examplePath("boxes20_detected.json")) + " --out refined.json").status, 0);
   const Result a = run("analyze refined.json");
   ASSERT_EQ(a.status, 0) << a.err;
   const json analysis = a.outJson();
@@ -80,7 +79,7 @@ TEST_F(Cli, RefinedDetectedPileStandsAndItsSafestAreSafe) {
 
 // Without settling, the detections float: the report says which, and why.
 TEST_F(Cli, UnsettledDetectedPileNamesTheFloatingObjects) {
-  ASSERT_EQ(run("refine " + quote(example("boxes20_detected.json")) + " --no-settle --out refined.json").status, 0);
+  ASSERT_EQ(run("refine " + quote(examplePath("boxes20_detected.json")) + " --no-settle --out refined.json").status, 0);
   const Result a = run("analyze refined.json");
   ASSERT_EQ(a.status, 0) << a.err;
   const json analysis = a.outJson();
@@ -95,18 +94,18 @@ TEST_F(Cli, UnsettledDetectedPileNamesTheFloatingObjects) {
 // The truth pile: the model that answered is named, and --friction-model
 // thesis keeps the thesis' model whatever happens.
 TEST_F(Cli, ReportNamesTheFrictionModel) {
-  const Result a = run("analyze " + quote(example("boxes20_truth.json")));
+  const Result a = run("analyze " + quote(examplePath("boxes20_truth.json")));
   ASSERT_EQ(a.status, 0) << a.err;
   const json analysis = a.outJson();
   expectNoSafeWithoutGrounds(analysis);
   EXPECT_TRUE(analysis["equilibrium"].get<bool>());
   EXPECT_TRUE(analysis["friction_model"] == "thesis" || analysis["friction_model"] == "side_friction");
   EXPECT_EQ(analysis["friction_model_automatic"].get<bool>(), analysis["friction_model"] == "side_friction");
-  const Result strict = run("analyze " + quote(example("boxes20_truth.json")) + " --friction-model thesis");
+  const Result strict = run("analyze " + quote(examplePath("boxes20_truth.json")) + " --friction-model thesis");
   ASSERT_EQ(strict.status, 0) << strict.err;
   EXPECT_EQ(strict.outJson()["friction_model"], "thesis");
   EXPECT_FALSE(strict.outJson()["friction_model_automatic"].get<bool>());
-  EXPECT_EQ(run("analyze " + quote(example("boxes20_truth.json")) + " --friction-model maybe").status, 2);
+  EXPECT_EQ(run("analyze " + quote(examplePath("boxes20_truth.json")) + " --friction-model maybe").status, 2);
 }
 
 // agree --oracle-dir: the first run simulates and stores the oracle report,

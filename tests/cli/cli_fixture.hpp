@@ -25,6 +25,14 @@ inline std::string quote(const std::string& s) {
   return q + "'";
 }
 
+// The bundled examples and test data: paths, and paths quoted for a command line.
+inline std::string examplePath(const std::string& name) {
+  return std::string(UNPILE_TEST_DATA) + "/../../examples/" + name;
+}
+inline std::string quotedExample(const std::string& name) { return quote(examplePath(name)); }
+inline std::string quotedData(const std::string& name) { return quote(std::string(UNPILE_TEST_DATA) + "/" + name); }
+inline std::string quotedStack3() { return quotedData("analysis/stack3.json"); }  // A under B under C on a floor
+
 inline std::string slurp(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
   std::stringstream s;
@@ -37,6 +45,14 @@ inline std::vector<std::string> lines(const std::string& text) {
   std::vector<std::string> out;
   std::istringstream in(text);
   for (std::string line; std::getline(in, line);) out.push_back(line);
+  return out;
+}
+
+// The cells of a CSV line whose cells hold no commas or quotes.
+inline std::vector<std::string> cells(const std::string& line) {
+  std::vector<std::string> out;
+  std::stringstream in(line);
+  for (std::string c; std::getline(in, c, ',');) out.push_back(c);
   return out;
 }
 

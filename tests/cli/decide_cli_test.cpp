@@ -17,11 +17,10 @@ namespace {
 using nlohmann::json;
 using unpile::test::Cli;
 using unpile::test::lines;
-using unpile::test::quote;
+using unpile::test::quotedStack3;
 using unpile::test::Result;
 
-std::string data(const std::string& name) { return quote(std::string(UNPILE_TEST_DATA) + "/" + name); }
-const std::string kStack = data("analysis/stack3.json");  // A under B under C on a floor
+const std::string kStack = quotedStack3();
 
 // A certainly supports B, B supports C with 0.8, A supports C with 0.3 (the hand
 // computation of tests/worlds/exact_worlds_test.cpp: EC 37/22, 12/22, 0).

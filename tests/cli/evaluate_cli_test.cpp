@@ -10,13 +10,6 @@ namespace {
 
 const std::string kShippedModel = std::string(UNPILE_TEST_DATA) + "/../../data/models/default.model";
 
-std::vector<std::string> cells(const std::string& line) {
-  std::vector<std::string> out;
-  std::stringstream in(line);
-  for (std::string c; std::getline(in, c, ',');) out.push_back(c);
-  return out;
-}
-
 // The cells of one RFC 4180 record: a quoted cell may hold commas, a doubled
 // quote is one quote.
 std::vector<std::string> rfc4180Cells(const std::string& line) {

@@ -8,13 +8,6 @@
 namespace unpile::test {
 namespace {
 
-std::vector<std::string> cells(const std::string& line) {
-  std::vector<std::string> out;
-  std::stringstream in(line);
-  for (std::string c; std::getline(in, c, ',');) out.push_back(c);
-  return out;
-}
-
 class LearningCli : public Cli {
  protected:
   // Four small generated piles on a pallet (stacked, so some pairs support).

@@ -25,13 +25,9 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 using unpile::test::Cli;
 using unpile::test::lines;
-using unpile::test::quote;
+using unpile::test::quotedData;
+using unpile::test::quotedExample;
 using unpile::test::Result;
-
-std::string data(const std::string& name) { return quote(std::string(UNPILE_TEST_DATA) + "/" + name); }
-std::string example(const std::string& name) {
-  return quote(std::string(UNPILE_TEST_DATA) + "/../../examples/" + name);
-}
 
 std::vector<std::string> words(const std::string& line) {
   std::istringstream in(line);
@@ -45,7 +41,8 @@ std::vector<std::string> words(const std::string& line) {
 // One node cannot separate the overlapping pair: the refined scene is still
 // written, says "success": false, and stderr says so in one line.
 TEST_F(Cli, RefineThatLeavesOverlapsSaysSoAndExits0) {
-  const Result r = run("refine " + data("cli/overlap.json") + " --method astar --max-nodes 1 --no-settle --out refined.json");
+  const Result r =
+      run("refine " + quotedData("cli/overlap.json") + " --method astar --max-nodes 1 --no-settle --out refined.json");
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(r.out, "");
   ASSERT_EQ(lines(r.err).size(), 1u) << r.err;
@@ -63,7 +60,7 @@ TEST_F(Cli, RefineThatLeavesOverlapsSaysSoAndExits0) {
   EXPECT_EQ(check.outJson()["overlaps"].size(), info["remaining_overlaps"].get<size_t>());
 
   // A refinement that succeeds says nothing.
-  const Result ok = run("refine " + data("cli/overlap.json") + " --method astar --out ok.json");
+  const Result ok = run("refine " + quotedData("cli/overlap.json") + " --method astar --out ok.json");
   ASSERT_EQ(ok.status, 0) << ok.err;
   EXPECT_EQ(ok.err, "");
 }
@@ -71,7 +68,7 @@ TEST_F(Cli, RefineThatLeavesOverlapsSaysSoAndExits0) {
 // Detections with no floor below them (y up, two side walls and a plate above):
 // settling leaves every box where it was and names them in "unsupported" and on stderr.
 TEST_F(Cli, RefineSettleWithoutAFloorLeavesTheBoxesAndNamesThem) {
-  const Result r = run("refine " + data("refine/floorless_yup.json") + " --out refined.json");
+  const Result r = run("refine " + quotedData("refine/floorless_yup.json") + " --out refined.json");
   ASSERT_EQ(r.status, 0) << r.err;
   ASSERT_EQ(lines(r.err).size(), 1u) << r.err;
   EXPECT_NE(r.err.find("7 objects left where they were"), std::string::npos) << r.err;
@@ -139,11 +136,11 @@ void expectTableMatchesJson(const std::string& table, const json& plan) {
 
 // With --summary the scene goes to --out first, so a failing --out prints no summary.
 TEST_F(Cli, RefineSummaryAfterTheSceneIsWritten) {
-  const Result failed = run("refine " + data("analysis/stack3.json") + " --summary --out nodir/x.json");
+  const Result failed = run("refine " + quotedData("analysis/stack3.json") + " --summary --out nodir/x.json");
   EXPECT_EQ(failed.status, 1);
   EXPECT_EQ(failed.out, "");
   EXPECT_TRUE(files().empty());
-  const Result done = run("refine " + data("analysis/stack3.json") + " --summary --out x.json");
+  const Result done = run("refine " + quotedData("analysis/stack3.json") + " --summary --out x.json");
   ASSERT_EQ(done.status, 0) << done.err;
   EXPECT_NE(done.out.find("refine ("), std::string::npos) << done.out;
   EXPECT_EQ(files(), std::vector<std::string>{"x.json"});
@@ -151,8 +148,8 @@ TEST_F(Cli, RefineSummaryAfterTheSceneIsWritten) {
 
 TEST_F(Cli, PlanTableListsTheStepsAndTheOutcome) {
   // A plain stack, a lever that needs a second arm, and a pile that cannot stand.
-  ASSERT_EQ(run("refine " + example("boxes20_noisy.json") + " --out noisy_refined.json").status, 0);
-  for (const std::string& scene : {data("analysis/stack3.json"), data("analysis/lever.json"),
+  ASSERT_EQ(run("refine " + quotedExample("boxes20_noisy.json") + " --out noisy_refined.json").status, 0);
+  for (const std::string& scene : {quotedData("analysis/stack3.json"), quotedData("analysis/lever.json"),
                                   std::string("noisy_refined.json")}) {
     SCOPED_TRACE(scene);
     const Result j = run("plan " + scene);
@@ -161,16 +158,16 @@ TEST_F(Cli, PlanTableListsTheStepsAndTheOutcome) {
     ASSERT_EQ(t.status, 0) << t.err;
     expectTableMatchesJson(t.out, j.outJson());
   }
-  const Result lever = run("plan " + data("analysis/lever.json"));
+  const Result lever = run("plan " + quotedData("analysis/lever.json"));
   ASSERT_TRUE(lever.outJson()["steps"][0].contains("hold")) << "the lever should need a second arm";
-  EXPECT_EQ(run("plan " + data("analysis/stack3.json") + " --format yaml").status, 2);
+  EXPECT_EQ(run("plan " + quotedData("analysis/stack3.json") + " --format yaml").status, 2);
 }
 
 // ---------------------------------------------------------------- compare
 
 TEST_F(Cli, CompareNamesItsUnits) {
-  const Result r = run("compare " + data("cli/compare_refined.json") + " " + data("cli/compare_truth.json") +
-                       " --initial " + data("cli/compare_noisy_yup.json"));
+  const Result r = run("compare " + quotedData("cli/compare_refined.json") + " " +
+                       quotedData("cli/compare_truth.json") + " --initial " + quotedData("cli/compare_noisy_yup.json"));
   ASSERT_EQ(r.status, 0) << r.err;
   const json e = r.outJson();
   EXPECT_EQ(e["units"], json({{"ipe", "m"}, {"rpe", "m"}, {"per", "%"}}));
@@ -275,7 +272,7 @@ TEST_F(Cli, UndefinedPrecisionAndRecallAreNull) {
 
   // Merged with a pile where the analysis predicts unsafe removals, the rates
   // are those of the summed counts.
-  ASSERT_EQ(run("agree " + data("analysis/stack3.json") + " --out stack_agree.json").status, 0);
+  ASSERT_EQ(run("agree " + quotedData("analysis/stack3.json") + " --out stack_agree.json").status, 0);
   const Result merged = run("agree --merge apart_agree.json stack_agree.json");
   ASSERT_EQ(merged.status, 0) << merged.err;
   const json total = merged.outJson()["total"];
@@ -303,7 +300,7 @@ double secondsOf(const std::chrono::steady_clock::time_point& start) {
 }
 
 TEST_F(Cli, ProgressIntoAFileIsPlainLinesWithCountsAndTimeLeft) {
-  const std::string stack = data("analysis/stack3.json");
+  const std::string stack = quotedData("analysis/stack3.json");
   // oracle, 3 runs: a control and 3 removals in each, counted over all runs.
   auto start = std::chrono::steady_clock::now();
   const Result oracle = run("oracle " + stack + " --runs 3 --progress");
@@ -325,7 +322,7 @@ TEST_F(Cli, ProgressIntoAFileIsPlainLinesWithCountsAndTimeLeft) {
       << agree.err;
 
   start = std::chrono::steady_clock::now();
-  const Result analyze = run("analyze " + example("boxes20_truth.json") + " --progress");
+  const Result analyze = run("analyze " + quotedExample("boxes20_truth.json") + " --progress");
   ASSERT_EQ(analyze.status, 0) << analyze.err;
   expectPlainProgress(analyze.err, "analyze", secondsOf(start));
   EXPECT_NE(lines(analyze.err).back().find(" removals"), std::string::npos) << analyze.err;

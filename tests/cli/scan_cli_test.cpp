@@ -11,23 +11,21 @@
 namespace {
 
 using unpile::test::Cli;
-using unpile::test::quote;
+using unpile::test::quotedStack3;
 using unpile::test::Result;
 using nlohmann::json;
-
-std::string stack3() { return quote(std::string(UNPILE_TEST_DATA) + "/analysis/stack3.json"); }
 
 TEST_F(Cli, ScanThatSeesNoObjectSaysSoOnStderr) {
   const std::string options = " --sensor ideal --resolution 40 30 --no-visibility";
   // Looking up, away from the stack: nothing is hit.
-  Result r = run("scan " + stack3() + options + " --position 0 0 3 --look-at 0 0 10");
+  Result r = run("scan " + quotedStack3() + options + " --position 0 0 3 --look-at 0 0 10");
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.err.find("warning: the scan saw no object, only nothing (0 points)"), std::string::npos) << r.err;
   // Looking at the floor beside the stack: only the static floor is hit.
-  r = run("scan " + stack3() + options + " --position 1.5 1.5 1 --look-at 1.5 1.5 0");
+  r = run("scan " + quotedStack3() + options + " --position 1.5 1.5 1 --look-at 1.5 1.5 0");
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.err.find("warning: the scan saw no object, only static ones"), std::string::npos) << r.err;
-  r = run("scan " + stack3() + options + " --position 2 0 1 --look-at 0 0 0.3");
+  r = run("scan " + quotedStack3() + options + " --position 2 0 1 --look-at 0 0 0.3");
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(r.err.find("saw no object"), std::string::npos) << r.err;
 }

@@ -13,10 +13,8 @@ namespace {
 
 using nlohmann::json;
 using unpile::test::Cli;
-using unpile::test::quote;
+using unpile::test::examplePath;
 using unpile::test::slurp;
-
-std::string example(const std::string& name) { return std::string(UNPILE_TEST_DATA) + "/../../examples/" + name; }
 
 // Every pose of `scene` rewritten as {"position": {"x": …}, "orientation": {"x": …, "w": …}}.
 json named(json scene) {
@@ -33,7 +31,7 @@ json named(json scene) {
 }
 
 TEST_F(Cli, NamedPoseFormGivesByteIdenticalAnalysis) {
-  const json arrays = json::parse(slurp(example("boxes20_detected.json")));
+  const json arrays = json::parse(slurp(examplePath("boxes20_detected.json")));
   ASSERT_TRUE(arrays["objects"][0]["pose"]["orientation"].is_array());
   write("arrays.json", arrays.dump(2));
   write("named.json", named(arrays).dump(2));
@@ -47,7 +45,7 @@ TEST_F(Cli, NamedPoseFormGivesByteIdenticalAnalysis) {
 }
 
 TEST_F(Cli, RefineKeepsTheNamedFormOfMovedPoses) {
-  write("named.json", named(json::parse(slurp(example("boxes20_detected.json")))).dump(2));
+  write("named.json", named(json::parse(slurp(examplePath("boxes20_detected.json")))).dump(2));
   const auto r = run("refine named.json");
   ASSERT_EQ(r.status, 0) << r.err;
   const json refined = r.outJson();
@@ -63,7 +61,7 @@ TEST_F(Cli, RefineKeepsTheNamedFormOfMovedPoses) {
 }
 
 TEST_F(Cli, NamedFieldsAreCheckedByName) {
-  json scene = named(json::parse(slurp(example("boxes20_detected.json"))));
+  json scene = named(json::parse(slurp(examplePath("boxes20_detected.json"))));
   scene["objects"][0]["pose"]["orientation"].erase("w");
   write("bad.json", scene.dump(2));
   const auto r = run("analyze bad.json");
@@ -73,7 +71,7 @@ TEST_F(Cli, NamedFieldsAreCheckedByName) {
 }
 
 TEST_F(Cli, FieldOneEditFromAKnownOneIsWarnedAboutAndKept) {
-  json scene = json::parse(slurp(example("boxes20_truth.json")));
+  json scene = json::parse(slurp(examplePath("boxes20_truth.json")));
   json& first = scene["objects"][0];
   const std::string id = first["id"];
   first["frction"] = 0.3;        // a deletion

@@ -14,10 +14,8 @@ namespace {
 
 using unpile::test::Cli;
 using unpile::test::lines;
-using unpile::test::quote;
+using unpile::test::quotedStack3;
 using unpile::test::Result;
-
-std::string stack3() { return quote(std::string(UNPILE_TEST_DATA) + "/analysis/stack3.json"); }
 
 // Exit 2, nothing on stdout, nothing written, exactly `line` on stderr.
 void expectUsageLine(const Result& r, const std::string& line) {
@@ -34,12 +32,12 @@ TEST_F(Cli, MistypedCommandSuggestsTheNearest) {
   for (const Typo& t : std::vector<Typo>{{"analyse", "analyze"}, {"agre", "agree"}, {"refinee", "refine"},
                                          {"plna", "plan"}, {"oracel", "oracle"}}) {
     SCOPED_TRACE(t.typed);
-    expectUsageLine(run(t.typed + " " + stack3() + " --out X.json"),
+    expectUsageLine(run(t.typed + " " + quotedStack3() + " --out X.json"),
                     "unpile: unknown command '" + t.typed + "'; did you mean '" + t.meant + "'?");
     EXPECT_TRUE(files().empty());
   }
   // Nothing near: no guess.
-  expectUsageLine(run("frobnicate " + stack3()), "unpile: unknown command 'frobnicate' (see unpile --help)");
+  expectUsageLine(run("frobnicate " + quotedStack3()), "unpile: unknown command 'frobnicate' (see unpile --help)");
   expectUsageLine(run("xy"), "unpile: unknown command 'xy' (see unpile --help)");
   // Options before the command do not hide it.
   expectUsageLine(run("--no-such-flag analyse"), "unpile: unknown command 'analyse'; did you mean 'analyze'?");
@@ -49,7 +47,7 @@ TEST_F(Cli, OutOfRangeNumbersAreSaidInPlainWords) {
   struct Case {
     std::string args, message;
   };
-  const std::string s = stack3();
+  const std::string s = quotedStack3();
   const std::vector<Case> cases = {
       {"analyze " + s + " --threads -1", "--threads: -1 must be >= 0"},
       {"plan " + s + " --contact-tolerance 0", "--contact-tolerance: 0 must be > 0"},
@@ -92,11 +90,11 @@ TEST_F(Cli, DatasetBoundsAreBadInputNotFailures) {
 }
 
 TEST_F(Cli, OracleFormatWithoutAgreeIsAnError) {
-  const Result r = run("oracle " + stack3() + " --format table --out X.json");
+  const Result r = run("oracle " + quotedStack3() + " --format table --out X.json");
   expectUsageLine(r, "unpile: --format requires --agree (see unpile --help)");
   EXPECT_TRUE(files().empty());
   // With --agree it is what it says.
-  const Result agreed = run("oracle " + stack3() + " --agree --format table");
+  const Result agreed = run("oracle " + quotedStack3() + " --agree --format table");
   ASSERT_EQ(agreed.status, 0) << agreed.err;
   EXPECT_NE(agreed.out.find("analyze vs oracle: 1 piles"), std::string::npos) << agreed.out;
 }

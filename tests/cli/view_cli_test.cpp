@@ -18,13 +18,10 @@ namespace {
 using nlohmann::json;
 using unpile::test::Cli;
 using unpile::test::quote;
+using unpile::test::quotedExample;
+using unpile::test::quotedStack3;
 using unpile::test::Result;
 using unpile::test::slurp;
-
-std::string stack3() { return quote(std::string(UNPILE_TEST_DATA) + "/analysis/stack3.json"); }
-std::string example(const std::string& name) {
-  return quote(std::string(UNPILE_TEST_DATA) + "/../../examples/" + name);
-}
 
 // Edges "a->b" of a Graphviz SVG: dot writes each as <g class="edge"><title>a&#45;&gt;b</title>.
 std::set<std::string> svgEdges(const std::string& svg) {
@@ -45,7 +42,7 @@ std::set<std::string> dotEdges(const std::string& dot, const std::string& style)
 }
 
 TEST_F(Cli, SupportGraphOfAStackHasItsSupportAndActEdgesAndGraphvizDrawsThem) {
-  const Result r = run("analyze " + stack3() + " --format dot --out stack3.dot");
+  const Result r = run("analyze " + quotedStack3() + " --format dot --out stack3.dot");
   ASSERT_EQ(r.status, 0) << r.err;
   const std::string dot = slurp(path("stack3.dot"));
   // SUPP, direct only (A supports C through B); ACT: each box presses on the one below.
@@ -64,7 +61,7 @@ TEST_F(Cli, SupportGraphOfAStackHasItsSupportAndActEdgesAndGraphvizDrawsThem) {
 }
 
 TEST_F(Cli, SupportGraphMarksWhatCannotStand) {
-  ASSERT_EQ(run("refine " + example("boxes20_noisy.json") + " --out refined.json").status, 0);
+  ASSERT_EQ(run("refine " + quotedExample("boxes20_noisy.json") + " --out refined.json").status, 0);
   const Result a = run("analyze refined.json");
   ASSERT_EQ(a.status, 0) << a.err;
   const json analysis = a.outJson();
@@ -88,9 +85,9 @@ json pageData(const std::string& html) {
 }
 
 TEST_F(Cli, ViewPageHoldsThePileItsAnalysisAndPlanAndNeedsNoNetwork) {
-  ASSERT_EQ(run("analyze " + stack3() + " --out a.json").status, 0);
-  ASSERT_EQ(run("plan " + stack3() + " --out p.json").status, 0);
-  const Result r = run("view " + stack3() + " --report a.json --plan p.json --out pile.html");
+  ASSERT_EQ(run("analyze " + quotedStack3() + " --out a.json").status, 0);
+  ASSERT_EQ(run("plan " + quotedStack3() + " --out p.json").status, 0);
+  const Result r = run("view " + quotedStack3() + " --report a.json --plan p.json --out pile.html");
   ASSERT_EQ(r.status, 0) << r.err;
   const std::string html = slurp(path("pile.html"));
   // three.js is inlined: nothing to fetch (the browser test refuses every request and sees none).
@@ -122,7 +119,7 @@ TEST_F(Cli, ViewPageHoldsThePileItsAnalysisAndPlanAndNeedsNoNetwork) {
 }
 
 TEST_F(Cli, ViewWithoutReportDrawsTheSceneUncoloured) {
-  const Result r = run("view " + stack3() + " --out pile.html");
+  const Result r = run("view " + quotedStack3() + " --out pile.html");
   ASSERT_EQ(r.status, 0) << r.err;
   const json data = pageData(slurp(path("pile.html")));
   for (const json& o : data["objects"])
@@ -132,27 +129,26 @@ TEST_F(Cli, ViewWithoutReportDrawsTheSceneUncoloured) {
 
 TEST_F(Cli, ViewRejectsAReportOfAnotherSceneAndWritesNothing) {
   write("other.json", R"({"objects": [{"id": "Z", "cost": 0, "supports": []}], "contacts": [], "support": []})");
-  Result r = run("view " + stack3() + " --report other.json --out pile.html");
+  Result r = run("view " + quotedStack3() + " --report other.json --out pile.html");
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("other.json: field 'objects[0].id': 'Z' is not an object of"), std::string::npos) << r.err;
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1);
 
   write("plan.json", R"({"steps": [{"cost": 0}]})");
-  r = run("view " + stack3() + " --plan plan.json --out pile.html");
+  r = run("view " + quotedStack3() + " --plan plan.json --out pile.html");
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("plan.json: field 'steps[0].remove': missing"), std::string::npos) << r.err;
 
   write("broken.json", "{");
-  r = run("view " + stack3() + " --report broken.json --out pile.html");
+  r = run("view " + quotedStack3() + " --report broken.json --out pile.html");
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("broken.json: unreadable JSON"), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(path("pile.html")));
 }
 
 TEST_F(Cli, ViewDrawsTheScenesCloudAndRejectsAMissingOne) {
-  ASSERT_EQ(run("scan " + stack3() + " --sensor ideal --resolution 40 30 --out cloud.pcd --scene-out scanned.json")
-                .status,
-            0);
+  const std::string scan = "scan " + quotedStack3() + " --sensor ideal --resolution 40 30";
+  ASSERT_EQ(run(scan + " --out cloud.pcd --scene-out scanned.json").status, 0);
   Result r = run("view scanned.json --out pile.html");
   ASSERT_EQ(r.status, 0) << r.err;
   const json data = pageData(slurp(path("pile.html")));
@@ -177,10 +173,9 @@ TEST_F(Cli, ViewDrawsTheScenesCloudAndRejectsAMissingOne) {
 
 // An organized cloud's rays without a return (NaN) are not drawn.
 TEST_F(Cli, ViewLeavesOutTheMissesOfAnOrganizedCloud) {
-  ASSERT_EQ(run("scan " + stack3() + " --sensor ideal --resolution 40 30 --organized --out grid.ply --scene-out "
-                "scanned.json").status,
-            0);
-  const json report = json::parse(run("scan " + stack3() + " --sensor ideal --resolution 40 30 --no-visibility").out);
+  const std::string scan = "scan " + quotedStack3() + " --sensor ideal --resolution 40 30";
+  ASSERT_EQ(run(scan + " --organized --out grid.ply --scene-out scanned.json").status, 0);
+  const json report = json::parse(run(scan + " --no-visibility").out);
   const Result r = run("view scanned.json --out pile.html");
   ASSERT_EQ(r.status, 0) << r.err;
   const json cloud = pageData(slurp(path("pile.html")))["cloud"];

@@ -26,6 +26,8 @@ inline std::string analysisDataPath(const std::string& name) {
   return std::string(UNPILE_TEST_DATA) + "/analysis/" + name;
 }
 
+inline std::string ioDataPath(const std::string& name) { return std::string(UNPILE_TEST_DATA) + "/io/" + name; }
+
 inline nlohmann::json readAnalysisJson(const std::string& name) {
   std::ifstream in(analysisDataPath(name));
   return nlohmann::json::parse(in);

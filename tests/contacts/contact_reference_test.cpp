@@ -27,6 +27,8 @@
 #include <unpile/contacts/contacts.hpp>
 #include <unpile/geometry/tolerances.hpp>
 
+#include "../common/random.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -37,14 +39,14 @@
 #include <map>
 #include <numbers>
 #include <optional>
-#include <random>
 #include <string>
 #include <vector>
 
 namespace unpile {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
+using std::numbers::pi;
+
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kContactTolerance = ContactOptions{}.tolerance;  // 5 mm, the default
 constexpr double kNormalTolerance = 1e-9;   // |n - n_ref| when the reference axis is unique
@@ -55,40 +57,6 @@ constexpr double kAreaTolerance = 2e-6;     // m^2 (2 mm^2): rasterisation error
 constexpr double kPointTolerance = 1e-6;    // m, region vertices against the reference
 constexpr double kClearance = 1e-6;         // m: a region decided by less is ambiguous
 constexpr int kRows = 8000;                 // scanlines per polygon-polygon region
-
-// Deterministic random numbers (the standard distributions are implementation-defined).
-class Random {
- public:
-  explicit Random(std::uint64_t seed) : engine_(seed) {}
-  double uniform() { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }  // [0, 1)
-  double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
-  int index(int n) { return static_cast<int>(uniform() * n); }
-  bool chance(double p) { return uniform() < p; }
-  double gaussian() {  // Box-Muller
-    const double u1 = 1.0 - uniform(), u2 = uniform();
-    return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * kPi * u2);
-  }
-  Vec3 unit() {
-    for (;;) {
-      const Vec3 v(gaussian(), gaussian(), gaussian());
-      if (v.norm() > 1e-6) return v.normalized();
-    }
-  }
-  Mat3 rotation() {
-    Quat q(gaussian(), gaussian(), gaussian(), gaussian());
-    q.normalize();
-    return q.toRotationMatrix();
-  }
-  Mat3 yaw() { return Eigen::AngleAxisd(uniform(0, 2 * kPi), Vec3::UnitZ()).toRotationMatrix(); }
-  // A rotation by at most `max_angle` (rad) about a random horizontal axis.
-  Mat3 tilt(double max_angle) {
-    const double phi = uniform(0, 2 * kPi);
-    return Eigen::AngleAxisd(uniform(0, max_angle), Vec3(std::cos(phi), std::sin(phi), 0)).toRotationMatrix();
-  }
-
- private:
-  std::mt19937_64 engine_;
-};
 
 Isometry3 pose(const Mat3& R, const Vec3& p) {
   Isometry3 X = Isometry3::Identity();
@@ -458,17 +426,17 @@ Isometry3 placeAgainst(const ConvexPolyhedron& A, const Mat3& R_A, const ConvexP
   return X;
 }
 
-double gapTarget(Random& rng) {
+double gapTarget(test::Random& rng) {
   if (rng.chance(0.12)) return rng.uniform(1.05, 2.0) * kContactTolerance;  // apart: no contact
   if (rng.chance(0.1)) return 0.0;                                           // exactly touching
   return rng.uniform(-0.9, 0.9) * kContactTolerance;
 }
 
-ConvexPolyhedron randomBox(Random& rng) {
+ConvexPolyhedron randomBox(test::Random& rng) {
   return ConvexPolyhedron::box(Vec3(rng.uniform(0.2, 0.8), rng.uniform(0.2, 0.8), rng.uniform(0.2, 0.8)));
 }
 
-ConvexPolyhedron randomRound(Random& rng, bool& barrel, double& radius, double& height) {
+ConvexPolyhedron randomRound(test::Random& rng, bool& barrel, double& radius, double& height) {
   const int segments = std::vector<int>{12, 24, 36, 36}[rng.index(4)];
   radius = rng.uniform(0.12, 0.35);
   height = rng.uniform(0.3, 0.9);
@@ -477,10 +445,10 @@ ConvexPolyhedron randomRound(Random& rng, bool& barrel, double& radius, double& 
   return ConvexPolyhedron::cylinder(radius, height, segments);
 }
 
-Isometry3 lowerBox(Random& rng) { return pose(rng.tilt(3 * kPi / 180) * rng.yaw(), Vec3(rng.uniform(-1, 1), 0, 0)); }
+Isometry3 lowerBox(test::Random& rng) { return pose(rng.tilt(3 * pi / 180) * rng.yaw(), Vec3(rng.uniform(-1, 1), 0, 0)); }
 
 TEST(ContactReference, RandomTouchingPairsMatchBruteForce) {
-  Random rng(20160517);
+  test::Random rng(20160517);
   Tally tally;
 
   // Box on any face of a box, aligned up to a tiny tilt, overlapping fully or partly.
@@ -497,7 +465,7 @@ TEST(ContactReference, RandomTouchingPairsMatchBruteForce) {
       if (j != k) face_point[j] = rng.uniform(-1.0, 1.0) * (half_B[j] + 0.3);
     // A's local z onto -n_local, then a spin about n and a tiny tilt.
     const Mat3 onto = Quat::FromTwoVectors(Vec3::UnitZ(), n_local).toRotationMatrix();
-    const Mat3 spin = Eigen::AngleAxisd(rng.chance(0.15) ? 0.0 : rng.uniform(0, 2 * kPi), Vec3::UnitZ()).toRotationMatrix();
+    const Mat3 spin = Eigen::AngleAxisd(rng.chance(0.15) ? 0.0 : rng.uniform(0, 2 * pi), Vec3::UnitZ()).toRotationMatrix();
     const Mat3 R_A = X_WB.linear() * onto * spin * rng.tilt(rng.chance(0.3) ? 0.0 : 0.004);
     const Isometry3 X_WA = placeAgainst(A, R_A, B, X_WB, n, X_WB * face_point, gapTarget(rng));
     check("box-face-on-box", A, X_WA, B, X_WB, tally);
@@ -510,7 +478,7 @@ TEST(ContactReference, RandomTouchingPairsMatchBruteForce) {
     const Vec3 n = X_WB.linear() * Vec3::UnitZ();
     const Vec3 half_B = B.localAabb().max;
     const Vec3 top(rng.uniform(-1.2, 1.2) * half_B.x(), rng.uniform(-1.2, 1.2) * half_B.y(), half_B.z());
-    const Mat3 edge_down = Eigen::AngleAxisd(rng.uniform(4, 40) * kPi / 180, Vec3::UnitX()).toRotationMatrix();
+    const Mat3 edge_down = Eigen::AngleAxisd(rng.uniform(4, 40) * pi / 180, Vec3::UnitX()).toRotationMatrix();
     const Mat3 R_A = X_WB.linear() * rng.yaw() * edge_down * rng.tilt(rng.chance(0.5) ? 0.0 : 0.002);
     const Isometry3 X_WA = placeAgainst(A, R_A, B, X_WB, n, X_WB * top, gapTarget(rng));
     check("box-edge-on-box", A, X_WA, B, X_WB, tally);
@@ -523,8 +491,8 @@ TEST(ContactReference, RandomTouchingPairsMatchBruteForce) {
     const Vec3 n = X_WB.linear() * Vec3::UnitZ();
     const Vec3 half_B = B.localAabb().max;
     const Vec3 top(rng.uniform(-1.1, 1.1) * half_B.x(), rng.uniform(-1.1, 1.1) * half_B.y(), half_B.z());
-    const Mat3 corner_down = Eigen::AngleAxisd(rng.uniform(5, 40) * kPi / 180, Vec3::UnitX()).toRotationMatrix() *
-                             Eigen::AngleAxisd(rng.uniform(5, 40) * kPi / 180, Vec3::UnitY()).toRotationMatrix();
+    const Mat3 corner_down = Eigen::AngleAxisd(rng.uniform(5, 40) * pi / 180, Vec3::UnitX()).toRotationMatrix() *
+                             Eigen::AngleAxisd(rng.uniform(5, 40) * pi / 180, Vec3::UnitY()).toRotationMatrix();
     const Mat3 R_A = X_WB.linear() * rng.yaw() * corner_down;
     const Isometry3 X_WA = placeAgainst(A, R_A, B, X_WB, n, X_WB * top, gapTarget(rng));
     check("box-corner-on-box", A, X_WA, B, X_WB, tally);
@@ -589,8 +557,8 @@ TEST(ContactReference, RandomTouchingPairsMatchBruteForce) {
     const Vec3 n = X_WB.linear() * Vec3::UnitZ();
     const Vec3 half_B = B.localAabb().max;
     const Vec3 top(rng.uniform(-1, 1) * half_B.x(), rng.uniform(-1, 1) * half_B.y(), half_B.z());
-    const Mat3 lying = Eigen::AngleAxisd(0.5 * kPi, Vec3::UnitX()).toRotationMatrix() *
-                       Eigen::AngleAxisd(rng.uniform(0, 2 * kPi), Vec3::UnitZ()).toRotationMatrix();
+    const Mat3 lying = Eigen::AngleAxisd(0.5 * pi, Vec3::UnitX()).toRotationMatrix() *
+                       Eigen::AngleAxisd(rng.uniform(0, 2 * pi), Vec3::UnitZ()).toRotationMatrix();
     const Mat3 R_A = X_WB.linear() * rng.yaw() * rng.tilt(rng.chance(0.5) ? 0.0 : 0.004) * lying;
     check(barrel ? "lying-barrel-on-box" : "lying-cylinder-on-box", A,
           placeAgainst(A, R_A, B, X_WB, n, X_WB * top, gapTarget(rng)), B, X_WB, tally);
@@ -611,8 +579,8 @@ TEST(ContactReference, RandomTouchingPairsMatchBruteForce) {
     bool barrel;
     double r, h;
     const ConvexPolyhedron B = randomRound(rng, barrel, r, h), A = randomBox(rng);
-    const Mat3 lying = Eigen::AngleAxisd(0.5 * kPi, Vec3::UnitX()).toRotationMatrix() *
-                       Eigen::AngleAxisd(rng.uniform(0, 2 * kPi), Vec3::UnitZ()).toRotationMatrix();
+    const Mat3 lying = Eigen::AngleAxisd(0.5 * pi, Vec3::UnitX()).toRotationMatrix() *
+                       Eigen::AngleAxisd(rng.uniform(0, 2 * pi), Vec3::UnitZ()).toRotationMatrix();
     const Isometry3 X_WB = pose(rng.yaw() * lying, Vec3::Zero());
     const Vec3 n = Vec3::UnitZ();
     const Vec3 top(rng.uniform(-0.3, 0.3), rng.uniform(-0.3, 0.3), 0.0);

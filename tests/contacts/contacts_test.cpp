@@ -16,8 +16,9 @@
 namespace unpile {
 namespace {
 
+using std::numbers::pi;
+
 using nlohmann::json;
-constexpr double kPi = std::numbers::pi;
 constexpr double kTol = 1e-9;
 
 json quatJson(const Quat& q) { return json::array({q.x(), q.y(), q.z(), q.w()}); }
@@ -54,7 +55,7 @@ double signedArea(const Vec3List& points, const Vec3& normal) {
   return 0.5 * sum.dot(normal);
 }
 
-double regularPolygonArea(double circumradius, int n) { return 0.5 * n * circumradius * circumradius * std::sin(2 * kPi / n); }
+double regularPolygonArea(double circumradius, int n) { return 0.5 * n * circumradius * circumradius * std::sin(2 * pi / n); }
 
 bool contains(const Vec3List& points, const Vec3& p, double tol = 1e-7) {
   return std::any_of(points.begin(), points.end(), [&](const Vec3& q) { return (q - p).norm() <= tol; });
@@ -119,7 +120,7 @@ TEST(Contacts, MovablePairIsOrderedByIndexWithNormalFromBToA) {
 // every side of the octagon is c, so s = c (1 + cos t + sin t), and
 // area = s^2 - 4 * (1/2) c^2 sin t cos t = s^2 - c^2 sin 2t.
 TEST(Contacts, YawedSquareOnEqualSquareIsTheirOctagon) {
-  const double s = 0.4, t = 30.0 * kPi / 180.0;
+  const double s = 0.4, t = 30.0 * pi / 180.0;
   const Quat yaw(Eigen::AngleAxisd(t, Vec3::UnitZ()));
   const SceneDocument doc = scene({floorJson(), objectJson("low", boxShape(s, s, 0.2), {0, 0, 0.1}),
                                    objectJson("up", boxShape(s, s, 0.2), {0, 0, 0.3}, yaw)});
@@ -140,7 +141,7 @@ TEST(Contacts, YawedSquareOnEqualSquareIsTheirOctagon) {
 // A 0.3 square yawed 30 deg on a 1.0 square: it lies wholly inside (its
 // circumradius 0.212 < 0.5), so the region is its own footprint, area 0.09.
 TEST(Contacts, YawedSmallBoxOnLargeBoxIsItsFootprint) {
-  const Quat yaw(Eigen::AngleAxisd(kPi / 6, Vec3::UnitZ()));
+  const Quat yaw(Eigen::AngleAxisd(pi / 6, Vec3::UnitZ()));
   const SceneDocument doc = scene({floorJson(), objectJson("low", boxShape(1.0, 1.0, 0.2), {0, 0, 0.1}),
                                    objectJson("up", boxShape(0.3, 0.3, 0.2), {0.1, 0.05, 0.3}, yaw)});
   const std::vector<Contact> c = between(doc, findContacts(doc.scene), "low", "up");
@@ -172,7 +173,7 @@ TEST(Contacts, OverhangingBoxGivesClippedRectangle) {
 // 0.1 sqrt(2) below the centre; the next vertices are 0.1 sqrt(2) higher, far
 // beyond the tolerance. Region: the whole edge, x in [-0.2, 0.2] at y = 0, z = 0.
 TEST(Contacts, BoxOnItsEdgeGivesSegment) {
-  const Quat roll(Eigen::AngleAxisd(kPi / 4, Vec3::UnitX()));
+  const Quat roll(Eigen::AngleAxisd(pi / 4, Vec3::UnitX()));
   const SceneDocument doc = scene({floorJson(), objectJson("box", boxShape(0.4, 0.2, 0.2), {0, 0, 0.1 * std::sqrt(2.0)}, roll)});
   const std::vector<Contact> contacts = findContacts(doc.scene);
   ASSERT_EQ(contacts.size(), 1u);
@@ -211,8 +212,8 @@ TEST(Contacts, CrossedEdgesGiveOnePoint) {
   const double h = 0.1 * std::sqrt(2.0);
   const SceneDocument doc =
       scene({floorJson(),
-             objectJson("low", boxShape(0.4, 0.2, 0.2), {0, 0, h}, Quat(Eigen::AngleAxisd(kPi / 4, Vec3::UnitX()))),
-             objectJson("up", boxShape(0.2, 0.4, 0.2), {0.05, 0.03, 3 * h}, Quat(Eigen::AngleAxisd(kPi / 4, Vec3::UnitY())))});
+             objectJson("low", boxShape(0.4, 0.2, 0.2), {0, 0, h}, Quat(Eigen::AngleAxisd(pi / 4, Vec3::UnitX()))),
+             objectJson("up", boxShape(0.2, 0.4, 0.2), {0.05, 0.03, 3 * h}, Quat(Eigen::AngleAxisd(pi / 4, Vec3::UnitY())))});
   const std::vector<Contact> all = findContacts(doc.scene);
   const std::vector<Contact> c = between(doc, all, "low", "up");
   ASSERT_EQ(c.size(), 1u);
@@ -282,7 +283,7 @@ TEST(Contacts, GapsWithinToleranceCount) {
 // between the 5 mm tolerance and a 10 mm band. Lifted by 0, 3 and 7 mm its
 // contact is that edge: 2 points 0.3 apart, midway between the edge and the floor.
 TEST(Contacts, BandWidensTheGapButKeepsTheFeatures) {
-  const double tilt = kPi / 180, half_x = 0.2, half_z = 0.1;
+  const double tilt = pi / 180, half_x = 0.2, half_z = 0.1;
   const Quat pitch(Eigen::AngleAxisd(-tilt, Vec3::UnitY()));  // lowers the x = -0.2 edge
   const double low = half_x * std::sin(tilt) + half_z * std::cos(tilt);  // centre above the low edge
   ContactOptions band;
@@ -320,7 +321,7 @@ TEST(Contacts, BandWidensTheGapButKeepsTheFeatures) {
 TEST(Contacts, LyingCylinderTouchesAlongItsLength) {
   const double r = 0.2;
   const json cyl = {{"type", "cylinder"}, {"radius", r}, {"height", 0.6}};
-  const SceneDocument doc = scene({floorJson(), objectJson("cyl", cyl, {0.1, 0.2, r}, Quat(Eigen::AngleAxisd(kPi / 2, Vec3::UnitX())))});
+  const SceneDocument doc = scene({floorJson(), objectJson("cyl", cyl, {0.1, 0.2, r}, Quat(Eigen::AngleAxisd(pi / 2, Vec3::UnitX())))});
   const std::vector<Contact> contacts = findContacts(doc.scene);
   ASSERT_EQ(contacts.size(), 1u);
   const Contact& c = contacts[0];
@@ -334,7 +335,7 @@ TEST(Contacts, LyingCylinderTouchesAlongItsLength) {
   }
   EXPECT_NEAR(y_lo, 0.2 - 0.3, 1e-9);
   EXPECT_NEAR(y_hi, 0.2 + 0.3, 1e-9);
-  EXPECT_LE(x_hi - x_lo, 2 * r * std::sin(kPi / 18) + 1e-9);
+  EXPECT_LE(x_hi - x_lo, 2 * r * std::sin(pi / 18) + 1e-9);
   EXPECT_NEAR(0.5 * (x_lo + x_hi), 0.1, 1e-9);
 }
 
@@ -345,13 +346,13 @@ TEST(Contacts, LyingCylinderTouchesAlongItsLength) {
 TEST(Contacts, LyingCylinderOnAFacetGivesRectangle) {
   const double r = 0.2;
   const json cyl = {{"type", "cylinder"}, {"radius", r}, {"height", 0.6}};
-  const Quat q = Quat(Eigen::AngleAxisd(kPi / 2, Vec3::UnitX())) * Quat(Eigen::AngleAxisd(kPi / 36, Vec3::UnitZ()));
-  const SceneDocument doc = scene({floorJson(), objectJson("cyl", cyl, {0, 0, r * std::cos(kPi / 36)}, q)});
+  const Quat q = Quat(Eigen::AngleAxisd(pi / 2, Vec3::UnitX())) * Quat(Eigen::AngleAxisd(pi / 36, Vec3::UnitZ()));
+  const SceneDocument doc = scene({floorJson(), objectJson("cyl", cyl, {0, 0, r * std::cos(pi / 36)}, q)});
   const std::vector<Contact> contacts = findContacts(doc.scene);
   ASSERT_EQ(contacts.size(), 1u);
   EXPECT_EQ(contacts[0].type, ContactType::kFaceFace);
   ASSERT_EQ(contacts[0].points.size(), 4u) << str(contacts[0].points);
-  EXPECT_NEAR(std::abs(signedArea(contacts[0].points, contacts[0].normal)), 0.6 * 2 * r * std::sin(kPi / 36), 1e-9);
+  EXPECT_NEAR(std::abs(signedArea(contacts[0].points, contacts[0].normal)), 0.6 * 2 * r * std::sin(pi / 36), 1e-9);
 }
 
 // A standing cylinder's bottom cap is the regular 36-gon of circumradius r.
@@ -385,7 +386,7 @@ TEST(Contacts, StandingBarrelGivesItsEndPolygon) {
 // 2 * 0.2 sin 10 deg long, centred under the centre.
 TEST(Contacts, LyingBarrelTouchesWithItsBulge) {
   const json barrel = {{"type", "barrel"}, {"radius", 0.15}, {"radius_mid", 0.2}, {"height", 0.6}};
-  const SceneDocument doc = scene({floorJson(), objectJson("barrel", barrel, {0, 0.3, 0.2}, Quat(Eigen::AngleAxisd(kPi / 2, Vec3::UnitX())))});
+  const SceneDocument doc = scene({floorJson(), objectJson("barrel", barrel, {0, 0.3, 0.2}, Quat(Eigen::AngleAxisd(pi / 2, Vec3::UnitX())))});
   const std::vector<Contact> contacts = findContacts(doc.scene);
   ASSERT_EQ(contacts.size(), 1u);
   ASSERT_FALSE(contacts[0].points.empty());
@@ -393,7 +394,7 @@ TEST(Contacts, LyingBarrelTouchesWithItsBulge) {
   for (const Vec3& p : contacts[0].points) {
     EXPECT_NEAR(p.z(), 0.0, 1e-9);
     EXPECT_NEAR(p.y(), 0.3, 1e-9) << "in the mid plane";
-    EXPECT_LE(std::abs(p.x()), 0.2 * std::sin(kPi / 18) + 1e-9);
+    EXPECT_LE(std::abs(p.x()), 0.2 * std::sin(pi / 18) + 1e-9);
     mean += p / static_cast<double>(contacts[0].points.size());
   }
   EXPECT_NEAR(mean.x(), 0.0, 1e-9);
@@ -484,8 +485,8 @@ TEST(Contacts, CylinderInGrooveTouchesBothFlush) {
     const std::vector<Contact> c = between(doc, all, low, "C3");
     ASSERT_EQ(c.size(), 1u);
     EXPECT_EQ(c[0].type, ContactType::kFaceFace);
-    EXPECT_NEAR(std::abs(c[0].normal.z()), std::sin(55 * kPi / 180), 1e-9);
-    EXPECT_NEAR(std::abs(signedArea(c[0].points, c[0].normal)), 0.6 * 2 * 0.2 * std::sin(kPi / 36), 1e-9);
+    EXPECT_NEAR(std::abs(c[0].normal.z()), std::sin(55 * pi / 180), 1e-9);
+    EXPECT_NEAR(std::abs(signedArea(c[0].points, c[0].normal)), 0.6 * 2 * 0.2 * std::sin(pi / 36), 1e-9);
     EXPECT_EQ(between(doc, all, low, "floor").size(), 1u);
   }
   EXPECT_TRUE(between(doc, all, "C1", "C2").empty());

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "../common/ids.hpp"
+#include "../common/test_scenes.hpp"
 
 #include <algorithm>
 #include <map>
@@ -16,8 +17,6 @@ namespace unpile {
 namespace {
 
 using Ids = std::vector<std::string>;
-
-std::string dataPath(const std::string& name) { return std::string(UNPILE_TEST_DATA) + "/analysis/" + name; }
 
 Ids ids(const Scene& scene, std::vector<int> objects) {
   Ids s;
@@ -35,7 +34,7 @@ std::map<std::string, int> costs(const Scene& scene, const Decision& d) {
 // Stack A < B < C: A supports B and C, B supports C, C nothing. Costs 2, 1, 0;
 // C alone is safe and safest; objects come in scene order, the floor is not one.
 TEST(Decision, StackCostsCountSupportedObjects) {
-  const SceneDocument doc = readScene(dataPath("stack3.json"));
+  const SceneDocument doc = readScene(test::analysisDataPath("stack3.json"));
   const SceneAnalysis a = analyzeScene(doc.scene);
   const Decision& d = a.decision;
   ASSERT_EQ(d.objects.size(), 3u);
@@ -55,7 +54,7 @@ TEST(Decision, StackCostsCountSupportedObjects) {
 // Figure 5.4 (c) bridge: plank 0, left 1 (the plank), middle 0, right 0. Safest:
 // every cost-0 object, the plank and the two redundant pillars.
 TEST(Decision, BridgeSafestAreAllObjectsOfLeastCost) {
-  const SceneDocument doc = readScene(dataPath("bridge_three_pillars.json"));
+  const SceneDocument doc = readScene(test::analysisDataPath("bridge_three_pillars.json"));
   const Decision d = analyzeScene(doc.scene).decision;
   const std::map<std::string, int> want = {{"plank", 0}, {"left", 1}, {"middle", 0}, {"right", 0}};
   EXPECT_EQ(costs(doc.scene, d), want);
@@ -65,7 +64,7 @@ TEST(Decision, BridgeSafestAreAllObjectsOfLeastCost) {
 // Figure 2.5: the topmost A supports B, B supports nothing: B (cost 0) is the
 // safest, not the topmost A (cost 1).
 TEST(Decision, TopmostIsNotSafestWhenItSupportsALowerObject) {
-  const SceneDocument doc = readScene(dataPath("lean_on_taller.json"));
+  const SceneDocument doc = readScene(test::analysisDataPath("lean_on_taller.json"));
   const Decision d = analyzeScene(doc.scene).decision;
   const std::map<std::string, int> want = {{"A", 1}, {"B", 0}};
   EXPECT_EQ(costs(doc.scene, d), want);
@@ -75,7 +74,7 @@ TEST(Decision, TopmostIsNotSafestWhenItSupportsALowerObject) {
 // Tent: each slab supports the other, both cost 1; least cost is 1, so both are
 // "safest" and neither is safe.
 TEST(Decision, TentHasNoSafeObject) {
-  const SceneDocument doc = readScene(dataPath("tent.json"));
+  const SceneDocument doc = readScene(test::analysisDataPath("tent.json"));
   const Decision d = analyzeScene(doc.scene).decision;
   const std::map<std::string, int> want = {{"P", 1}, {"Q", 1}};
   EXPECT_EQ(costs(doc.scene, d), want);
@@ -85,7 +84,7 @@ TEST(Decision, TentHasNoSafeObject) {
 
 // decide() only counts: a hand-made report gives the costs it implies.
 TEST(Decision, DecideCountsTheReportsSupports) {
-  const SceneDocument doc = readScene(dataPath("stack3.json"));  // floor, A, B, C
+  const SceneDocument doc = readScene(test::analysisDataPath("stack3.json"));  // floor, A, B, C
   SupportReport report;
   report.supports = {{1, 2, 3}, {3}, {}, {1, 2}};
   const Decision d = decide(doc.scene, report);
@@ -97,7 +96,7 @@ TEST(Decision, DecideCountsTheReportsSupports) {
 // Local analysis options reach the support analysis: on staircase_prop.json the
 // prop D supports B and C under the cascade, nothing under Algorithm 5.2.
 TEST(Decision, AnalysisOptionsSelectTheSupportAnalysis) {
-  const SceneDocument doc = readScene(dataPath("staircase_prop.json"));
+  const SceneDocument doc = readScene(test::analysisDataPath("staircase_prop.json"));
   AnalysisOptions local;
   local.support.analysis = SupportAnalysis::kLocal;
   EXPECT_EQ(costs(doc.scene, analyzeScene(doc.scene).decision).at("D"), 2);

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "../common/ids.hpp"
+#include "../common/test_scenes.hpp"
 
 #include <algorithm>
 #include <filesystem>
@@ -18,8 +19,6 @@ namespace unpile {
 namespace {
 
 using Ids = std::vector<std::string>;
-
-std::string dataPath(const std::string& name) { return std::string(UNPILE_TEST_DATA) + "/analysis/" + name; }
 
 Ids order(const Scene& scene, const Plan& plan) {
   Ids s;
@@ -113,7 +112,7 @@ void expectSame(const Plan& x, const Plan& y) {
 
 // Stack: top to bottom, every step free.
 TEST(Plan, StackIsUnloadedTopToBottom) {
-  const SceneDocument doc = readScene(dataPath("stack3.json"));
+  const SceneDocument doc = readScene(test::analysisDataPath("stack3.json"));
   const Plan plan = planUnloading(doc.scene);
   expectWellFormed(doc.scene, plan);
   EXPECT_TRUE(plan.complete);
@@ -128,7 +127,7 @@ TEST(Plan, StackIsUnloadedTopToBottom) {
 
 // Figure 2.5: the lower slab B first, though A is on top.
 TEST(Plan, LeaningSlabGoesBeforeTheTallBox) {
-  const SceneDocument doc = readScene(dataPath("lean_on_taller.json"));
+  const SceneDocument doc = readScene(test::analysisDataPath("lean_on_taller.json"));
   const Plan plan = planUnloading(doc.scene);
   expectWellFormed(doc.scene, plan);
   EXPECT_EQ(order(doc.scene, plan), (Ids{"B", "A"})) << describe(doc.scene, plan);
@@ -138,7 +137,7 @@ TEST(Plan, LeaningSlabGoesBeforeTheTallBox) {
 // The tent: both slabs cost 1, so the first step removes one while the second
 // arm holds the other (naming it), and the held one goes next at cost 0.
 TEST(Plan, TentNeedsAHoldStep) {
-  const SceneDocument doc = readScene(dataPath("tent.json"));
+  const SceneDocument doc = readScene(test::analysisDataPath("tent.json"));
   const int P = *doc.scene.find("P"), Q = *doc.scene.find("Q");
   const Plan plan = planUnloading(doc.scene);
   expectWellFormed(doc.scene, plan);
@@ -157,7 +156,7 @@ TEST(Plan, TentNeedsAHoldStep) {
 
 // The counterweight lever (weight and plank support each other): a hold step.
 TEST(Plan, LeverNeedsAHoldStep) {
-  const SceneDocument doc = readScene(dataPath("lever.json"));
+  const SceneDocument doc = readScene(test::analysisDataPath("lever.json"));
   const Plan plan = planUnloading(doc.scene);
   expectWellFormed(doc.scene, plan);
   EXPECT_TRUE(plan.complete) << describe(doc.scene, plan);
@@ -172,7 +171,7 @@ TEST(Plan, LeverNeedsAHoldStep) {
 // (checked by one cascade): middle and right, equally high, in scene order;
 // then left.
 TEST(Plan, BridgePlankFirst) {
-  const SceneDocument doc = readScene(dataPath("bridge_three_pillars.json"));
+  const SceneDocument doc = readScene(test::analysisDataPath("bridge_three_pillars.json"));
   const Plan plan = planUnloading(doc.scene);
   expectWellFormed(doc.scene, plan);
   EXPECT_EQ(order(doc.scene, plan), (Ids{"plank", "middle", "right", "left"}));
@@ -181,7 +180,7 @@ TEST(Plan, BridgePlankFirst) {
 
 // Groove: C3 (the only free one), then C1 and C2 (equal height, scene order).
 TEST(Plan, GrooveTopCylinderFirst) {
-  const SceneDocument doc = readScene(dataPath("groove.json"));
+  const SceneDocument doc = readScene(test::analysisDataPath("groove.json"));
   const Plan plan = planUnloading(doc.scene);
   expectWellFormed(doc.scene, plan);
   EXPECT_EQ(order(doc.scene, plan), (Ids{"C3", "C1", "C2"}));
@@ -192,7 +191,7 @@ TEST(Plan, GrooveTopCylinderFirst) {
 // on D alone): B (higher than D). Then D, the other safe one of that analysis,
 // still safe once B is gone; then A.
 TEST(Plan, StaircaseWithPropAvoidsTheJointFailure) {
-  const SceneDocument doc = readScene(dataPath("staircase_prop.json"));
+  const SceneDocument doc = readScene(test::analysisDataPath("staircase_prop.json"));
   const Plan plan = planUnloading(doc.scene);
   expectWellFormed(doc.scene, plan);
   EXPECT_EQ(order(doc.scene, plan), (Ids{"C", "B", "D", "A"})) << describe(doc.scene, plan);
@@ -205,7 +204,7 @@ TEST(Plan, StaircaseWithPropAvoidsTheJointFailure) {
 // step that takes the held object must not leave the remaining weight on a
 // plank that then tips.
 TEST(Plan, DoubleLeverPlanMovesNothing) {
-  const SceneDocument doc = readScene(dataPath("double_lever.json"));
+  const SceneDocument doc = readScene(test::analysisDataPath("double_lever.json"));
   const Plan plan = planUnloading(doc.scene);
   expectWellFormed(doc.scene, plan);
   const std::vector<std::string> problems = unsafeSteps(doc.scene, plan);
@@ -253,7 +252,7 @@ TEST(Plan, SettledPilesGiveThePlanOfThePlainStatics) {
 // A scene that cannot stand as given: every object is touching the ones that
 // cannot, so none is called safe, and the plan stops at once and says why.
 TEST(Plan, StopsOnSceneNotAtRest) {
-  const SceneDocument doc = readScene(dataPath("staircase.json"));
+  const SceneDocument doc = readScene(test::analysisDataPath("staircase.json"));
   const SceneAnalysis analysis = analyzeScene(doc.scene);
   ASSERT_FALSE(analysis.support.equilibrium);
   EXPECT_TRUE(analysis.decision.safest.empty());

@@ -1,23 +1,13 @@
 // Sort-and-sweep broad phase against the all-pairs test it replaces.
 #include <unpile/geometry/broadphase.hpp>
 
+#include "../common/random.hpp"
+
 #include <gtest/gtest.h>
 
-#include <cstdint>
-#include <random>
 
 namespace unpile {
 namespace {
-
-// Deterministic uniform numbers in [lo, hi) (the standard distributions are implementation-defined).
-class Random {
- public:
-  explicit Random(std::uint64_t seed) : engine_(seed) {}
-  double uniform(double lo, double hi) { return lo + (hi - lo) * static_cast<double>(engine_() >> 11) * 0x1.0p-53; }
-
- private:
-  std::mt19937_64 engine_;
-};
 
 Aabb box(const Vec3& min, const Vec3& max) {
   Aabb b;
@@ -44,7 +34,7 @@ std::vector<std::pair<int, int>> bruteForce(const std::vector<Aabb>& boxes, doub
   return pairs;
 }
 
-std::vector<Aabb> randomBoxes(Random& random, int n, const Vec3& spread, double max_size) {
+std::vector<Aabb> randomBoxes(test::Random& random, int n, const Vec3& spread, double max_size) {
   std::vector<Aabb> boxes;
   for (int i = 0; i < n; ++i) {
     const Vec3 c(random.uniform(0, spread.x()), random.uniform(0, spread.y()), random.uniform(0, spread.z()));
@@ -81,7 +71,7 @@ TEST(BroadPhase, OverlapOnTheSweepAxisAloneIsNotEnough) {
 }
 
 TEST(BroadPhase, RandomBoxesMatchAllPairs) {
-  Random random(11);
+  test::Random random(11);
   const Vec3 spreads[] = {{10, 10, 10}, {30, 3, 3}, {3, 30, 3}, {3, 3, 30}, {2, 2, 2}};
   int total_pairs = 0;
   for (int trial = 0; trial < 40; ++trial) {

@@ -17,6 +17,9 @@
 
 #include <BulletCollision/CollisionShapes/btConvexHullShape.h>
 #include <BulletCollision/NarrowPhaseCollision/btGjkEpa2.h>
+
+#include "../common/random.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -26,51 +29,18 @@
 #include <limits>
 #include <memory>
 #include <numbers>
-#include <random>
 #include <string>
 #include <vector>
 
 namespace unpile {
 namespace {
 
+using test::pose;
+
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kDepthTolerance = 1e-6;   // metres: |ours - reference| for every pair
 constexpr double kNormalTolerance = 1e-6;  // 1 - dot of agreeing normals
 constexpr double kExactTolerance = 1e-9;   // metres: ours against the Minkowski hull
-
-Isometry3 pose(const Vec3& p, const Mat3& R) {
-  Isometry3 X = Isometry3::Identity();
-  X.linear() = R;
-  X.translation() = p;
-  return X;
-}
-
-// Deterministic random numbers (the standard distributions are implementation-defined).
-class Random {
- public:
-  explicit Random(std::uint64_t seed) : engine_(seed) {}
-  double uniform() { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }  // [0, 1)
-  double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
-  int index(int n) { return static_cast<int>(uniform() * n); }
-  double gaussian() {  // Box-Muller
-    const double u1 = 1.0 - uniform(), u2 = uniform();
-    return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
-  }
-  Mat3 rotation() {
-    Quat q(gaussian(), gaussian(), gaussian(), gaussian());
-    q.normalize();
-    return q.toRotationMatrix();
-  }
-  Vec3 inBall(double radius) {
-    for (;;) {
-      const Vec3 v(uniform(-1, 1), uniform(-1, 1), uniform(-1, 1));
-      if (v.squaredNorm() <= 1.0) return radius * v;
-    }
-  }
-
- private:
-  std::mt19937_64 engine_;
-};
 
 // A shape, its Bullet twin and the radius of a ball about its origin holding it.
 struct Body {
@@ -254,11 +224,11 @@ void checkPair(const Body& a, const Isometry3& X_WA, const Body& b, const Isomet
   }
 }
 
-// Random overlapping placements: B anywhere in a ball about A, kept if they overlap.
+// test::Random overlapping placements: B anywhere in a ball about A, kept if they overlap.
 // One pair in ten has parallel axes (stacked or side by side), as in real piles.
 template <typename Pick>
 void runPairs(int count, std::uint64_t seed, Pick pick, Statistics& s, const char* name) {
-  Random random(seed);
+  test::Random random(seed);
   int made = 0;
   for (int attempt = 0; made < count; ++attempt) {
     const auto [a, b] = pick(random, made);
@@ -276,21 +246,21 @@ void runPairs(int count, std::uint64_t seed, Pick pick, Statistics& s, const cha
   }
 }
 
-std::vector<Body> randomBoxes(Random& random, int n) {
+std::vector<Body> randomBoxes(test::Random& random, int n) {
   std::vector<Body> bodies;
   for (int i = 0; i < n; ++i)
     bodies.push_back(makeBody(
         "box", ConvexPolyhedron::box({random.uniform(0.05, 1.0), random.uniform(0.05, 1.0), random.uniform(0.05, 1.0)})));
   return bodies;
 }
-std::vector<Body> randomCylinders(Random& random, int n) {
+std::vector<Body> randomCylinders(test::Random& random, int n) {
   std::vector<Body> bodies;
   for (int i = 0; i < n; ++i)
     bodies.push_back(
         makeBody("cylinder", ConvexPolyhedron::cylinder(random.uniform(0.05, 0.5), random.uniform(0.1, 1.2), 36)));
   return bodies;
 }
-std::vector<Body> randomBarrels(Random& random, int n) {
+std::vector<Body> randomBarrels(test::Random& random, int n) {
   std::vector<Body> bodies;
   for (int i = 0; i < n; ++i) {
     const double r = random.uniform(0.05, 0.4);
@@ -327,12 +297,12 @@ TEST(SatReference, BulletConventionOnATrivialCase) {
 }
 
 TEST(SatReference, RandomBoxPairsAgreeWithBulletEpa) {
-  Random random(20240611);
+  test::Random random(20240611);
   const std::vector<Body> boxes = randomBoxes(random, 64);
   Statistics s;
   runPairs(
       10000, 1,
-      [&](Random& r, int) { return std::pair{&boxes[r.index(64)], &boxes[r.index(64)]}; }, s, "box-box");
+      [&](test::Random& r, int) { return std::pair{&boxes[r.index(64)], &boxes[r.index(64)]}; }, s, "box-box");
   print("box-box", s);
   EXPECT_EQ(s.pairs, 10000);
   EXPECT_LE(s.max_depth_diff, kDepthTolerance);
@@ -341,14 +311,14 @@ TEST(SatReference, RandomBoxPairsAgreeWithBulletEpa) {
 }
 
 TEST(SatReference, Random36GonPairsAgreeWithBulletEpa) {
-  Random random(20240612);
+  test::Random random(20240612);
   const std::vector<Body> boxes = randomBoxes(random, 16);
   const std::vector<Body> cylinders = randomCylinders(random, 32);
   const std::vector<Body> barrels = randomBarrels(random, 32);
   Statistics s;
   runPairs(
       10000, 2,
-      [&](Random& r, int k) -> std::pair<const Body*, const Body*> {
+      [&](test::Random& r, int k) -> std::pair<const Body*, const Body*> {
         switch (k % 4) {
           case 0: return {&cylinders[r.index(32)], &cylinders[r.index(32)]};
           case 1: return {&barrels[r.index(32)], &barrels[r.index(32)]};

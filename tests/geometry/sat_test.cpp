@@ -3,6 +3,8 @@
 // convention, the box-box fast path against the general path, and compounds.
 #include <unpile/geometry/sat.hpp>
 
+#include "../common/random.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -10,20 +12,14 @@
 #include <cstdint>
 #include <limits>
 #include <numbers>
-#include <random>
 
 namespace unpile {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-constexpr double kSqrt2 = std::numbers::sqrt2;
+using std::numbers::pi;
+using test::pose;
 
-Isometry3 pose(const Vec3& p, const Mat3& R = Mat3::Identity()) {
-  Isometry3 X = Isometry3::Identity();
-  X.linear() = R;
-  X.translation() = p;
-  return X;
-}
+constexpr double kSqrt2 = std::numbers::sqrt2;
 
 Mat3 rotation(const Vec3& axis, double angle) { return Eigen::AngleAxisd(angle, axis.normalized()).toRotationMatrix(); }
 
@@ -54,32 +50,6 @@ double overlapAlong(const ConvexPolyhedron& A, const Isometry3& X_WA, const Conv
   }
   return std::min(max_B - min_A, max_A - min_B);
 }
-
-// Deterministic random numbers (the standard distributions are implementation-defined).
-class Random {
- public:
-  explicit Random(std::uint64_t seed) : engine_(seed) {}
-  double uniform() { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }  // [0, 1)
-  double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
-  double gaussian() {  // Box-Muller
-    const double u1 = 1.0 - uniform(), u2 = uniform();
-    return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * kPi * u2);
-  }
-  Mat3 rotation() {
-    Quat q(gaussian(), gaussian(), gaussian(), gaussian());
-    q.normalize();
-    return q.toRotationMatrix();
-  }
-  Vec3 inBall(double radius) {
-    for (;;) {
-      const Vec3 v(uniform(-1, 1), uniform(-1, 1), uniform(-1, 1));
-      if (v.squaredNorm() <= 1.0) return radius * v;
-    }
-  }
-
- private:
-  std::mt19937_64 engine_;
-};
 
 const Vec3 kUnitCube(1.0, 1.0, 1.0);
 
@@ -148,7 +118,7 @@ TEST(Sat, BoxRotated45DegreesAboutZ) {
   // (B projects onto (1,1)/sqrt2 as [0, sqrt2]); along y 1.207; along z 1.
   // Every cross product of edge directions is one of these axes.
   const double expected = kSqrt2 / 2.0 - 0.5;
-  const Mat3 R = rotation(Vec3::UnitZ(), kPi / 4);
+  const Mat3 R = rotation(Vec3::UnitZ(), pi / 4);
   for (const ConvexPolyhedron& box : {ConvexPolyhedron::box(kUnitCube), hullBox(kUnitCube)}) {
     const Penetration p = penetration(box, pose({0, 0, 0}, R), box, pose({1.0, 0.1, 0}));
     EXPECT_NEAR(p.depth, expected, 1e-12);
@@ -162,8 +132,8 @@ TEST(Sat, EdgeEdgeCrossAxisGivesTheMinimum) {
   // edge is parallel to x, at z = +sqrt2/2. With A's centre at height
   // sqrt2 - 0.1 the two edges cross 0.1 m deep; the MTV is along their common
   // normal y x x = -z (A moves up), which is no face normal of either box.
-  const Mat3 R_A = rotation(Vec3::UnitY(), kPi / 4);
-  const Mat3 R_B = rotation(Vec3::UnitX(), kPi / 4);
+  const Mat3 R_A = rotation(Vec3::UnitY(), pi / 4);
+  const Mat3 R_B = rotation(Vec3::UnitX(), pi / 4);
   const Isometry3 X_WA = pose({0.1, -0.05, kSqrt2 - 0.1}, R_A);
   const Isometry3 X_WB = pose({0, 0, 0}, R_B);
   for (const ConvexPolyhedron& box : {ConvexPolyhedron::box(kUnitCube), hullBox(kUnitCube)}) {
@@ -223,7 +193,7 @@ TEST(Sat, LyingCylinderRestsOnAnEdge) {
   const double r = 0.3;
   const ConvexPolyhedron cyl = ConvexPolyhedron::cylinder(r, 1.0, 36);
   const ConvexPolyhedron floor = ConvexPolyhedron::box({2, 2, 0.2});
-  const Mat3 R = rotation(Vec3::UnitX(), kPi / 2);
+  const Mat3 R = rotation(Vec3::UnitX(), pi / 2);
   const Penetration p = penetration(cyl, pose({0, 0, r - 0.01}, R), floor, pose({0, 0, -0.1}));
   EXPECT_NEAR(p.depth, 0.01, 1e-12);
   EXPECT_TRUE(p.normal.isApprox(Vec3::UnitZ(), 1e-12)) << p.normal.transpose();
@@ -256,7 +226,7 @@ TEST(Sat, TwoCylindersSideBySide) {
   // nearest to the two sides with normals at +-5 deg from x, at a distance of
   // apothem - 0.5 cos 5 = (2r - 0.5) cos 5 deg. Vertically the overlap is 0.8.
   const double r = 0.3;
-  const double c5 = std::cos(5.0 * kPi / 180.0), s5 = std::sin(5.0 * kPi / 180.0);
+  const double c5 = std::cos(5.0 * pi / 180.0), s5 = std::sin(5.0 * pi / 180.0);
   const ConvexPolyhedron cyl = ConvexPolyhedron::cylinder(r, 1.0, 36);
   const Penetration p = penetration(cyl, pose({0.5, 0, 0}), cyl, pose({0, 0, 0.2}));
   EXPECT_NEAR(p.depth, (2 * r - 0.5) * c5, 1e-12);
@@ -277,7 +247,7 @@ TEST(Sat, AnswerAlongTheLineOfCentroids) {
   const ConvexPolyhedron tall = ConvexPolyhedron::cylinder(0.3, 2.0, 36);
   const Penetration inside = penetration(barrel, pose({0, 0, 0}), tall, pose({0, 0, 0}));
   // Mid-ring vertex (0.15 at 0 deg) to the side face at 5 deg: 0.15 cos 5 + 0.3 cos 5.
-  EXPECT_NEAR(inside.depth, 0.45 * std::cos(5.0 * kPi / 180.0), 1e-12);
+  EXPECT_NEAR(inside.depth, 0.45 * std::cos(5.0 * pi / 180.0), 1e-12);
   EXPECT_NEAR(inside.normal.z(), 0.0, 1e-12);
   // Touching end to end, along the line of centroids.
   const Penetration touching = penetration(cyl, pose({0, 0, 1.0}), cyl, pose({0, 0, 0}), SatMode::kAllAxes);
@@ -289,7 +259,7 @@ TEST(Sat, AnswerAlongTheLineOfCentroids) {
 // The sign and direction convention, on random poses
 
 TEST(Sat, TranslatingAByTheMtvSeparatesWithLeastMotion) {
-  Random random(7);
+  test::Random random(7);
   const ConvexPolyhedron shapes[] = {ConvexPolyhedron::box({0.6, 0.4, 0.3}), hullBox({0.5, 0.5, 0.2}),
                                      ConvexPolyhedron::cylinder(0.25, 0.7, 36),
                                      ConvexPolyhedron::barrel(0.2, 0.3, 0.8, 36)};
@@ -323,7 +293,7 @@ TEST(Sat, TranslatingAByTheMtvSeparatesWithLeastMotion) {
 // The box-box fast path against the general path on the same box
 
 TEST(Sat, BoxFastPathAgreesWithGeneralPath) {
-  Random random(42);
+  test::Random random(42);
   int overlapping = 0, separated = 0;
   for (int trial = 0; trial < 5000; ++trial) {
     const Vec3 size_A(random.uniform(0.1, 1.0), random.uniform(0.1, 1.0), random.uniform(0.1, 1.0));
@@ -334,7 +304,7 @@ TEST(Sat, BoxFastPathAgreesWithGeneralPath) {
     // Every 10th pair axis-aligned or sharing an axis, to exercise parallel edges.
     Mat3 R_A = random.rotation(), R_B = random.rotation();
     if (trial % 10 == 0) R_B = R_A;
-    if (trial % 10 == 1) R_B = R_A * rotation(Vec3::UnitZ(), random.uniform(0, kPi));
+    if (trial % 10 == 1) R_B = R_A * rotation(Vec3::UnitZ(), random.uniform(0, pi));
     const Isometry3 X_WA = pose(random.inBall(1.0), R_A);
     const Isometry3 X_WB = pose(random.inBall(1.0), R_B);
 
@@ -391,10 +361,10 @@ double bruteForceSat(const ConvexPolyhedron& a, const Isometry3& X_WA, const Con
 // off-centre centroid, many small faces) and a thin wedge (a 10 degree edge,
 // the largest arc secant).
 TEST(Sat, GeneralPathMatchesBruteForceSat) {
-  Random random(5);
+  test::Random random(5);
   Vec3List cloud;
   for (int k = 0; k < 60; ++k) cloud.push_back(Vec3(0.25, -0.1, 0.05) + Vec3(0.4, 0.25, 0.15).cwiseProduct(random.inBall(1.0)));
-  const double half_angle = 5.0 * kPi / 180.0;
+  const double half_angle = 5.0 * pi / 180.0;
   Vec3List wedge;
   for (const double z : {-0.3, 0.3})
     for (const Vec3& p : {Vec3(0, 0, 0), Vec3(0.5, 0.5 * std::tan(half_angle), 0), Vec3(0.5, -0.5 * std::tan(half_angle), 0)})
@@ -410,7 +380,7 @@ TEST(Sat, GeneralPathMatchesBruteForceSat) {
     const ConvexPolyhedron& b = shapes[(trial / kShapes) % kShapes];
     if (a.boxHalfExtents() && b.boxHalfExtents()) continue;
     const Mat3 R_A = random.rotation();
-    const Mat3 R_B = trial % 5 == 0 ? Mat3(R_A * rotation(Vec3::UnitZ(), random.uniform(0, kPi))) : random.rotation();
+    const Mat3 R_B = trial % 5 == 0 ? Mat3(R_A * rotation(Vec3::UnitZ(), random.uniform(0, pi))) : random.rotation();
     const Isometry3 X_WA = pose(random.inBall(0.3), R_A);
     const Isometry3 X_WB = pose(X_WA.translation() + random.inBall(1.0), R_B);
     const double brute = bruteForceSat(a, X_WA, b, X_WB);
@@ -440,15 +410,15 @@ TEST(Sat, GeneralPathMatchesBruteForceSat) {
 // their rotations, as they stand in a pile: parallel caps and side edges make
 // supports tie exactly (a whole cap), which the edge walk breaks symbolically.
 TEST(Sat, UprightPairsMatchBruteForceSat) {
-  Random random(11);
+  test::Random random(11);
   const ConvexPolyhedron shapes[] = {ConvexPolyhedron::cylinder(0.3, 0.8, 36), ConvexPolyhedron::cylinder(0.45, 0.15, 36),
                                      ConvexPolyhedron::barrel(0.3, 0.4, 0.5, 36)};
   int overlapping = 0;
   for (int trial = 0; trial < 300; ++trial) {
     const ConvexPolyhedron& a = shapes[trial % 3];
     const ConvexPolyhedron& b = shapes[(trial / 3) % 3];
-    const Isometry3 X_WA = pose(random.inBall(0.3), rotation(Vec3::UnitZ(), random.uniform(0, 2 * kPi)));
-    const Isometry3 X_WB = pose(X_WA.translation() + random.inBall(0.8), rotation(Vec3::UnitZ(), random.uniform(0, 2 * kPi)));
+    const Isometry3 X_WA = pose(random.inBall(0.3), rotation(Vec3::UnitZ(), random.uniform(0, 2 * pi)));
+    const Isometry3 X_WB = pose(X_WA.translation() + random.inBall(0.8), rotation(Vec3::UnitZ(), random.uniform(0, 2 * pi)));
     const double brute = bruteForceSat(a, X_WA, b, X_WB);
     if (brute <= 0.0) continue;
     ++overlapping;
@@ -496,7 +466,7 @@ TEST(Sat, CompoundTakesTheDeepestPartPair) {
 }
 
 TEST(Sat, CompoundAgainstCompoundMatchesTheBestPartPair) {
-  Random random(3);
+  test::Random random(3);
   std::vector<ShapePart> parts_A, parts_B;
   parts_A.push_back({ConvexPolyhedron::box({0.4, 0.3, 0.2}), pose({0.2, 0, 0})});
   parts_A.push_back({ConvexPolyhedron::cylinder(0.15, 0.4, 36), pose({-0.2, 0.1, 0}, rotation(Vec3::UnitX(), 0.5))});

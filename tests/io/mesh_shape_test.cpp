@@ -6,14 +6,14 @@
 
 #include <gtest/gtest.h>
 
+#include "../common/test_scenes.hpp"
+
 #include <algorithm>
 
 namespace unpile {
 namespace {
 
 using nlohmann::json;
-
-std::string dataPath(const std::string& name) { return std::string(UNPILE_TEST_DATA) + "/io/" + name; }
 
 const ConvexPolyhedron& hullOf(const SceneDocument& doc, const std::string& id, std::size_t part = 0) {
   return doc.scene.objects[*doc.scene.find(id)].shape.parts().at(part).hull;
@@ -33,7 +33,7 @@ void expectSameHull(const ConvexPolyhedron& read, const ConvexPolyhedron& analyt
 }
 
 TEST(MeshShape, HullOfABoxMeshIsTheAnalyticBoxFromObjAndStl) {
-  const SceneDocument doc = readScene(dataPath("mesh_shapes.json"));
+  const SceneDocument doc = readScene(test::ioDataPath("mesh_shapes.json"));
   const ConvexPolyhedron box = ConvexPolyhedron::box({0.6, 0.4, 0.2});
   expectSameHull(hullOf(doc, "obj_box"), box);
   expectSameHull(hullOf(doc, "stl_box"), box);
@@ -41,7 +41,7 @@ TEST(MeshShape, HullOfABoxMeshIsTheAnalyticBoxFromObjAndStl) {
 }
 
 TEST(MeshShape, ConvexPartsAreTheFilesMeshesAndTheHullCoversThemAll) {
-  const SceneDocument doc = readScene(dataPath("mesh_shapes.json"));
+  const SceneDocument doc = readScene(test::ioDataPath("mesh_shapes.json"));
   const Shape& ell = doc.scene.objects[*doc.scene.find("ell")].shape;
   ASSERT_EQ(ell.parts().size(), 2u);
   expectSameHull(ell.parts()[0].hull, ConvexPolyhedron::box({1, 0.2, 0.2}));
@@ -59,7 +59,7 @@ TEST(MeshShape, BadMeshFilesAreInputErrors) {
   auto messageOf = [](const json& shape) {
     json scene = {{"objects", {{{"id", "M"}, {"shape", shape}, {"pose", {{"position", {0, 0, 0}}}}}}}};
     try {
-      parseScene(scene, dataPath("inline.json"));
+      parseScene(scene, test::ioDataPath("inline.json"));
     } catch (const InputError& e) {
       return std::string(e.what());
     }

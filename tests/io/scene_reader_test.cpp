@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include "../common/test_scenes.hpp"
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -19,10 +21,9 @@
 namespace unpile {
 namespace {
 
-using nlohmann::json;
-constexpr double kPi = std::numbers::pi;
+using std::numbers::pi;
 
-std::string dataPath(const std::string& name) { return std::string(UNPILE_TEST_DATA) + "/io/" + name; }
+using nlohmann::json;
 
 const SceneObject& object(const SceneDocument& doc, const std::string& id) {
   const auto i = doc.scene.find(id);
@@ -43,13 +44,13 @@ void expectNear(const Eigen::MatrixBase<A>& a_expr, const Eigen::MatrixBase<B>& 
   EXPECT_LE((a - b).norm(), tol) << "got\n" << a << "\nwant\n" << b;
 }
 
-double polygonArea(double r, int n) { return 0.5 * n * r * r * std::sin(2 * kPi / n); }
+double polygonArea(double r, int n) { return 0.5 * n * r * r * std::sin(2 * pi / n); }
 
 // ---------------------------------------------------------------- shapes
 
 TEST(SceneReader, ReadsEveryShapeTypeFromFile) {
-  const SceneDocument doc = readScene(dataPath("all_shapes.json"));
-  EXPECT_EQ(doc.name, dataPath("all_shapes.json"));
+  const SceneDocument doc = readScene(test::ioDataPath("all_shapes.json"));
+  EXPECT_EQ(doc.name, test::ioDataPath("all_shapes.json"));
   ASSERT_EQ(doc.scene.objects.size(), 7u);
   ASSERT_EQ(doc.object_of_entry.size(), 7u);
   for (size_t k = 0; k < 7; ++k) {
@@ -61,7 +62,7 @@ TEST(SceneReader, ReadsEveryShapeTypeFromFile) {
 }
 
 TEST(SceneReader, BoxHasFullExtents) {
-  const SceneDocument doc = readScene(dataPath("all_shapes.json"));
+  const SceneDocument doc = readScene(test::ioDataPath("all_shapes.json"));
   const SceneObject& box = object(doc, "box");
   ASSERT_EQ(box.shape.parts().size(), 1u);
   const ConvexPolyhedron& hull = box.shape.parts()[0].hull;
@@ -73,7 +74,7 @@ TEST(SceneReader, BoxHasFullExtents) {
 }
 
 TEST(SceneReader, CylinderVerticesLieOnTheCircleAtMultiplesOfTheSegmentAngle) {
-  const SceneDocument doc = readScene(dataPath("all_shapes.json"));
+  const SceneDocument doc = readScene(test::ioDataPath("all_shapes.json"));
   struct Case {
     const char* id;
     int segments;
@@ -86,7 +87,7 @@ TEST(SceneReader, CylinderVerticesLieOnTheCircleAtMultiplesOfTheSegmentAngle) {
     for (const Vec3& v : hull.vertices()) {
       EXPECT_NEAR(std::hypot(v.x(), v.y()), 0.1, 1e-12);
       ASSERT_NEAR(std::abs(v.z()), 0.15, 1e-12);
-      const double k = std::atan2(v.y(), v.x()) / (2 * kPi / c.segments);
+      const double k = std::atan2(v.y(), v.x()) / (2 * pi / c.segments);
       EXPECT_NEAR(k, std::round(k), 1e-9) << "vertex off the segment angles";
       const long step = (std::lround(k) + c.segments) % c.segments;
       (v.z() > 0 ? steps_top : steps_bottom).insert(step);
@@ -101,7 +102,7 @@ TEST(SceneReader, CylinderVerticesLieOnTheCircleAtMultiplesOfTheSegmentAngle) {
 }
 
 TEST(SceneReader, BarrelIsTwoFrustumsWidestAtMidHeight) {
-  const SceneDocument doc = readScene(dataPath("all_shapes.json"));
+  const SceneDocument doc = readScene(test::ioDataPath("all_shapes.json"));
   const SceneObject& barrel = object(doc, "barrel");
   const ConvexPolyhedron& hull = barrel.shape.parts()[0].hull;
   ASSERT_EQ(hull.vertices().size(), 48u);  // three rings of 16
@@ -115,7 +116,7 @@ TEST(SceneReader, BarrelIsTwoFrustumsWidestAtMidHeight) {
       EXPECT_NEAR(std::abs(v.z()), 0.45, 1e-12);
       EXPECT_NEAR(r, 0.25, 1e-12);
     }
-    const double k = std::atan2(v.y(), v.x()) / (2 * kPi / 16);
+    const double k = std::atan2(v.y(), v.x()) / (2 * pi / 16);
     EXPECT_NEAR(k, std::round(k), 1e-9);
   }
   EXPECT_EQ(mid, 16);
@@ -128,7 +129,7 @@ TEST(SceneReader, BarrelIsTwoFrustumsWidestAtMidHeight) {
 }
 
 TEST(SceneReader, ConvexIsTheHullOfItsVertices) {
-  const SceneDocument doc = readScene(dataPath("all_shapes.json"));
+  const SceneDocument doc = readScene(test::ioDataPath("all_shapes.json"));
   const SceneObject& tet = object(doc, "tet");
   const ConvexPolyhedron& hull = tet.shape.parts()[0].hull;
   EXPECT_EQ(hull.vertices().size(), 4u);  // the interior point is not a hull vertex
@@ -137,7 +138,7 @@ TEST(SceneReader, ConvexIsTheHullOfItsVertices) {
 }
 
 TEST(SceneReader, CompoundPartsKeepTheirPoses) {
-  const SceneDocument doc = readScene(dataPath("all_shapes.json"));
+  const SceneDocument doc = readScene(test::ioDataPath("all_shapes.json"));
   const SceneObject& ell = object(doc, "ell");
   const auto& parts = ell.shape.parts();
   ASSERT_EQ(parts.size(), 3u);
@@ -145,7 +146,7 @@ TEST(SceneReader, CompoundPartsKeepTheirPoses) {
   expectNear(parts[1].X_OP.translation(), Vec3(0.4, 0, 0.4));
   expectNear(parts[1].X_OP.linear(), Mat3::Identity());
   expectNear(parts[2].X_OP.translation(), Vec3(-0.4, 0, 0.2));
-  expectNear(parts[2].X_OP.linear(), rotX(kPi / 2));
+  expectNear(parts[2].X_OP.linear(), rotX(pi / 2));
   ASSERT_TRUE(parts[1].hull.boxHalfExtents().has_value());
   expectNear(*parts[1].hull.boxHalfExtents(), Vec3(0.1, 0.1, 0.3));
   EXPECT_EQ(parts[2].hull.vertices().size(), 12u);
@@ -164,7 +165,7 @@ TEST(SceneReader, CompoundPartsKeepTheirPoses) {
 // ---------------------------------------------------------------- physical fields
 
 TEST(SceneReader, StaticMassAndFrictionFallBackToDefaults) {
-  const SceneDocument doc = readScene(dataPath("all_shapes.json"));
+  const SceneDocument doc = readScene(test::ioDataPath("all_shapes.json"));
   EXPECT_TRUE(object(doc, "floor").is_static);
   EXPECT_FALSE(object(doc, "box").is_static);  // omitted: movable
   EXPECT_EQ(doc.scene.movableCount(), 6);
@@ -206,7 +207,7 @@ TEST(SceneReader, BuiltInDefaultsWithoutADefaultsBlock) {
 // ---------------------------------------------------------------- orientation
 
 TEST(SceneReader, QuaternionIsXyzwAndNormalised) {
-  const SceneDocument doc = readScene(dataPath("all_shapes.json"));
+  const SceneDocument doc = readScene(test::ioDataPath("all_shapes.json"));
   // [0, 0, 0.7071, 0.7071]: a 90-degree yaw. In w-first order it would be a
   // half turn about an axis in the xy plane instead.
   const Mat3 yaw90 = (Mat3() << 0, -1, 0, 1, 0, 0, 0, 0, 1).finished();
@@ -249,7 +250,7 @@ TEST(SceneReader, ValuesAtTheLimitsAreRead) {
 }
 
 TEST(SceneReader, RpyIsFixedAxisRollPitchYaw) {
-  const SceneDocument doc = readScene(dataPath("all_shapes.json"));
+  const SceneDocument doc = readScene(test::ioDataPath("all_shapes.json"));
   expectNear(object(doc, "cyl8").X_WO.linear(), rotZ(0.5));
 
   auto read = [](const std::string& pose) {
@@ -274,7 +275,7 @@ TEST(SceneReader, RpyIsFixedAxisRollPitchYaw) {
 // ---------------------------------------------------------------- container
 
 TEST(SceneReader, Iso20ContainerAddsWallsAroundTheInsideShiftedByPosition) {
-  const SceneDocument doc = readScene(dataPath("iso20_shifted.json"));
+  const SceneDocument doc = readScene(test::ioDataPath("iso20_shifted.json"));
   ASSERT_EQ(doc.scene.objects.size(), 6u);
   ASSERT_EQ(doc.object_of_entry, std::vector<int>{0});
   EXPECT_EQ(doc.scene.objects[0].id, "B1");
@@ -338,8 +339,8 @@ TEST(SceneReader, Iso20PositionIsInTheFilesFrame) {
 // ---------------------------------------------------------------- up
 
 TEST(SceneReader, YUpSceneEqualsTheSameSceneRotatedToZUp) {
-  const SceneDocument y_up = readScene(dataPath("yup_scene.json"));
-  const SceneDocument z_up = readScene(dataPath("zup_scene.json"));
+  const SceneDocument y_up = readScene(test::ioDataPath("yup_scene.json"));
+  const SceneDocument z_up = readScene(test::ioDataPath("zup_scene.json"));
   expectNear(y_up.q_IS * Vec3::UnitY(), Vec3::UnitZ());
   ASSERT_EQ(y_up.scene.objects.size(), z_up.scene.objects.size());
   for (size_t i = 0; i < y_up.scene.objects.size(); ++i) {
@@ -385,14 +386,14 @@ TEST(SceneReader, ExplicitZUpIsTheDefaultAndUpNeedNotBeUnit) {
 TEST(SceneWriter, UnchangedSceneIsWrittenBackUnchanged) {
   for (const char* file : {"all_shapes.json", "yup_scene.json", "iso20_shifted.json"}) {
     SCOPED_TRACE(file);
-    const SceneDocument doc = readScene(dataPath(file));
-    std::ifstream in(dataPath(file));
+    const SceneDocument doc = readScene(test::ioDataPath(file));
+    std::ifstream in(test::ioDataPath(file));
     EXPECT_EQ(sceneJson(doc, doc.scene), json::parse(in));
   }
 }
 
 TEST(SceneWriter, UnknownFieldsSurviveAtEveryLevel) {
-  const SceneDocument doc = readScene(dataPath("all_shapes.json"));
+  const SceneDocument doc = readScene(test::ioDataPath("all_shapes.json"));
   Scene moved = doc.scene;
   for (SceneObject& o : moved.objects)
     if (!o.is_static) o.X_WO.translation() += Vec3(0.01, 0.02, 0.03);
@@ -413,7 +414,7 @@ TEST(SceneWriter, UnknownFieldsSurviveAtEveryLevel) {
 }
 
 TEST(SceneWriter, OnlyMovedPosesChangeNotation) {
-  const SceneDocument doc = readScene(dataPath("all_shapes.json"));
+  const SceneDocument doc = readScene(test::ioDataPath("all_shapes.json"));
   Scene moved = doc.scene;
   object(moved, "cyl8").X_WO.translation() += Vec3(0, 0, 0.1);  // was given as rpy
   object(moved, "box").X_WO.translation() += Vec3(0.5, 0, 0);  // unnormalised quaternion
@@ -452,11 +453,11 @@ TEST(SceneWriter, OnlyMovedPosesChangeNotation) {
 }
 
 TEST(SceneWriter, MovedPosesAreWrittenInTheFilesFrame) {
-  const SceneDocument doc = readScene(dataPath("yup_scene.json"));
+  const SceneDocument doc = readScene(test::ioDataPath("yup_scene.json"));
   Scene moved = doc.scene;
   object(moved, "C1").X_WO.translation() += Vec3(0, 0, 0.5);  // up, internally
   SceneObject& b1 = object(moved, "B1");
-  b1.X_WO.linear() = rotZ(kPi / 2) * b1.X_WO.linear();  // a quarter turn about the vertical
+  b1.X_WO.linear() = rotZ(pi / 2) * b1.X_WO.linear();  // a quarter turn about the vertical
   const json out = sceneJson(doc, moved);
 
   EXPECT_EQ(out["up"], json::parse("[0, 1, 0]"));
@@ -471,9 +472,9 @@ TEST(SceneWriter, MovedPosesAreWrittenInTheFilesFrame) {
   expectNear(Vec3(bp[0], bp[1], bp[2]), Vec3(0.3, 0.2, -0.1));
   const double sign = q[3] < 0 ? -1.0 : 1.0;
   EXPECT_NEAR(sign * q[0], 0.0, 1e-12);
-  EXPECT_NEAR(sign * q[1], std::sin(kPi / 3), 1e-12);
+  EXPECT_NEAR(sign * q[1], std::sin(pi / 3), 1e-12);
   EXPECT_NEAR(sign * q[2], 0.0, 1e-12);
-  EXPECT_NEAR(sign * q[3], std::cos(kPi / 3), 1e-12);
+  EXPECT_NEAR(sign * q[3], std::cos(pi / 3), 1e-12);
 
   const SceneDocument again = parseScene(out, "again");
   for (size_t i = 0; i < moved.objects.size(); ++i) {
@@ -484,7 +485,7 @@ TEST(SceneWriter, MovedPosesAreWrittenInTheFilesFrame) {
 }
 
 TEST(SceneWriter, NewSceneJsonRoundTripsAShiftedContainerScene) {
-  const SceneDocument doc = readScene(dataPath("iso20_shifted.json"));
+  const SceneDocument doc = readScene(test::ioDataPath("iso20_shifted.json"));
   const json out = newSceneJson(doc.scene, true);
   EXPECT_EQ(out["objects"].size(), 1u);  // the walls become the container preset
   const SceneDocument again = parseScene(out, "new");

@@ -11,6 +11,8 @@
 
 #include <gtest/gtest.h>
 
+#include "../common/test_scenes.hpp"
+
 #include <numbers>
 #include <string>
 #include <vector>
@@ -20,14 +22,7 @@ namespace {
 
 constexpr RefineMethod kAllMethods[] = {RefineMethod::kAStar, RefineMethod::kDls, RefineMethod::kSlp};
 
-SceneObject box(const std::string& id, const Vec3& size, const Vec3& centre, bool is_static = false) {
-  SceneObject o;
-  o.id = id;
-  o.shape = Shape(ConvexPolyhedron::box(size));
-  o.X_WO.translation() = centre;
-  o.is_static = is_static;
-  return o;
-}
+using test::box;
 
 RefineOptions withMethod(RefineMethod method) {
   RefineOptions options;

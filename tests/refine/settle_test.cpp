@@ -6,20 +6,15 @@
 
 #include <gtest/gtest.h>
 
+#include "../common/test_scenes.hpp"
+
 #include <string>
 #include <vector>
 
 namespace unpile {
 namespace {
 
-SceneObject box(const std::string& id, const Vec3& size, const Vec3& centre, bool is_static = false) {
-  SceneObject o;
-  o.id = id;
-  o.shape = Shape(ConvexPolyhedron::box(size));
-  o.X_WO.translation() = centre;
-  o.is_static = is_static;
-  return o;
-}
+using test::box;
 
 RefineResult settled(const Scene& scene) {
   RefineOptions options;

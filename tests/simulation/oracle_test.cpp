@@ -14,7 +14,7 @@
 namespace unpile {
 namespace {
 
-SceneObject box(const std::string& id, const Vec3& size, const Vec3& centre, bool is_static = false) {
+SceneObject oracleBox(const std::string& id, const Vec3& size, const Vec3& centre, bool is_static = false) {
   SceneObject o = test::box(id, size, centre, is_static);
   o.mass_min = 5.0;
   o.mass_max = 15.0;  // the oracle uses the mean, 10 kg
@@ -37,15 +37,15 @@ using Ids = std::vector<std::string>;
 
 Scene stack() {
   Scene s;
-  s.objects = {box("floor", {4, 4, 0.1}, {0, 0, -0.05}, true), box("A", {0.5, 0.5, 0.4}, {0, 0, 0.2}),
-               box("B", {0.45, 0.45, 0.4}, {0.02, 0, 0.6}), box("C", {0.4, 0.4, 0.4}, {0.04, 0, 1.0})};
+  s.objects = {oracleBox("floor", {4, 4, 0.1}, {0, 0, -0.05}, true), oracleBox("A", {0.5, 0.5, 0.4}, {0, 0, 0.2}),
+               oracleBox("B", {0.45, 0.45, 0.4}, {0.02, 0, 0.6}), oracleBox("C", {0.4, 0.4, 0.4}, {0.04, 0, 1.0})};
   return s;
 }
 
 Scene bridge() {
   Scene s;
-  s.objects = {box("floor", {4, 4, 0.1}, {0, 0, -0.05}, true), box("P1", {0.3, 0.3, 0.6}, {-0.5, 0, 0.3}),
-               box("P2", {0.3, 0.3, 0.6}, {0.5, 0, 0.3}), box("plank", {1.5, 0.4, 0.1}, {0, 0, 0.65})};
+  s.objects = {oracleBox("floor", {4, 4, 0.1}, {0, 0, -0.05}, true), oracleBox("P1", {0.3, 0.3, 0.6}, {-0.5, 0, 0.3}),
+               oracleBox("P2", {0.3, 0.3, 0.6}, {0.5, 0, 0.3}), oracleBox("plank", {1.5, 0.4, 0.1}, {0, 0, 0.65})};
   return s;
 }
 
@@ -87,8 +87,8 @@ TEST(Oracle, EarlyExitOnlyShortensQuietRuns) {
 
 TEST(Oracle, ReusedWorldsAndThreadsGiveTheSameBits) {
   Scene s = bridge();
-  s.objects.push_back(box("top", {0.3, 0.3, 0.3}, {0.3, 0.05, 0.85}));
-  s.objects.push_back(box("side", {0.3, 0.3, 0.5}, {1.2, 0.2, 0.25}));
+  s.objects.push_back(oracleBox("top", {0.3, 0.3, 0.3}, {0.3, 0.05, 0.85}));
+  s.objects.push_back(oracleBox("side", {0.3, 0.3, 0.5}, {1.2, 0.2, 0.25}));
   OracleOptions reuse;
   reuse.threads = 1;
   OracleOptions rebuild = reuse;
@@ -167,7 +167,7 @@ TEST(Oracle, ReportReadsBack) {
 // of three, and a report read back.
 TEST(Oracle, NamesItsObjectsById) {
   Scene s = stack();
-  s.objects.push_back(box("F", {0.3, 0.3, 0.3}, {1.5, 0, 1.0}));  // in the air: it moves in the control run
+  s.objects.push_back(oracleBox("F", {0.3, 0.3, 0.3}, {1.5, 0, 1.0}));  // in the air: it moves in the control run
   OracleOptions three;
   three.runs = 3;
   const OracleResult one = runOracle(s);

@@ -13,7 +13,7 @@ namespace unpile {
 namespace {
 
 // floor, then A, B, C stacked (indices 1, 2, 3): only C is free.
-Scene stack() {
+Scene threeBoxStack() {
   Scene s;
   s.objects = {test::box("floor", {4, 4, 0.1}, {0, 0, -0.05}, true), test::box("A", {0.4, 0.4, 0.4}, {0, 0, 0.2}),
                test::box("B", {0.4, 0.4, 0.4}, {0, 0, 0.6}), test::box("C", {0.4, 0.4, 0.4}, {0, 0, 1.0})};
@@ -30,7 +30,7 @@ const ObjectDecision& decisionOf(const SceneAnalysis& a, int object) {
 // The analysis is right here: C moves nothing, B moves C. Both simulated
 // (K = 2: C, cost 0, then B, cost 1); A, the third, is not.
 TEST(Verify, SimulatesTheBestCandidatesAndRecordsWhatMoved) {
-  const Scene s = stack();
+  const Scene s = threeBoxStack();
   SceneAnalysis a = analyzeScene(s);
   ASSERT_EQ(a.decision.safest, std::vector<int>{3});
   const std::vector<int> simulated = verifyRemovals(s, a, {2, {}});
@@ -49,7 +49,7 @@ TEST(Verify, SimulatesTheBestCandidatesAndRecordsWhatMoved) {
 // Where the static answer is wrong (here made so by hand: B said to support
 // nothing), the simulation overrules it: B is not safe, and not among the safest.
 TEST(Verify, AMovingRemovalIsNotSafe) {
-  const Scene s = stack();
+  const Scene s = threeBoxStack();
   SceneAnalysis a = analyzeScene(s);
   for (ObjectDecision& o : a.decision.objects)
     if (o.object == 2) {

@@ -22,8 +22,9 @@
 namespace unpile {
 namespace {
 
+using std::numbers::pi;
+
 using nlohmann::json;
-constexpr double kPi = std::numbers::pi;
 
 using test::boxJson;
 using test::entry;
@@ -102,10 +103,10 @@ TEST(Act, NearVerticalToleranceIsHonoured) {
   Contact c;
   c.a = 1;
   c.b = 0;
-  const double tilt = 0.5 * kPi / 180;
+  const double tilt = 0.5 * pi / 180;
   c.normal = Vec3(std::cos(tilt), 0, std::sin(tilt));
   EXPECT_TRUE(actRelations({c}).empty());
-  const double steeper = 2 * kPi / 180;
+  const double steeper = 2 * pi / 180;
   c.normal = Vec3(std::cos(steeper), 0, std::sin(steeper));
   ASSERT_EQ(actRelations({c}).size(), 1u);
   EXPECT_EQ(actRelations({c})[0].actor, 1) << "the normal from b to a points up: a is on top";
@@ -145,25 +146,25 @@ SceneDocument incline(double theta, double psi, double mu_block, double mu_ramp,
 }
 
 TEST(Equilibrium, BlockOnInclineStaysWhenFrictionSuffices) {
-  const double theta = 20 * kPi / 180;  // tan = 0.364 < 0.5 cos(pi/8) = 0.462
+  const double theta = 20 * pi / 180;  // tan = 0.364 < 0.5 cos(pi/8) = 0.462
   for (double psi_deg : {0.0, 10.0, 22.5, 30.0, 45.0, 67.5, 90.0, 200.0}) {
     SCOPED_TRACE(psi_deg);
-    EXPECT_TRUE(canStand(incline(theta, psi_deg * kPi / 180, 0.5, 0.5), {"block"}));
+    EXPECT_TRUE(canStand(incline(theta, psi_deg * pi / 180, 0.5, 0.5), {"block"}));
   }
 }
 
 TEST(Equilibrium, BlockOnInclineSlidesWhenFrictionIsTooSmall) {
-  const double theta = 30 * kPi / 180;  // tan = 0.577 > 0.5
+  const double theta = 30 * pi / 180;  // tan = 0.577 > 0.5
   for (double psi_deg : {0.0, 10.0, 22.5, 30.0, 45.0, 67.5, 90.0, 200.0}) {
     SCOPED_TRACE(psi_deg);
-    EXPECT_FALSE(canStand(incline(theta, psi_deg * kPi / 180, 0.5, 0.5), {"block"}));
+    EXPECT_FALSE(canStand(incline(theta, psi_deg * pi / 180, 0.5, 0.5), {"block"}));
   }
 }
 
 // The contact uses the smaller of the two objects' mu: at 30 deg, 0.8 cos(pi/8) =
 // 0.739 > 0.577 holds the block, but 0.5 < 0.577 on either side does not.
 TEST(Equilibrium, ContactUsesTheSmallerFriction) {
-  const double theta = 30 * kPi / 180, psi = 0.3;
+  const double theta = 30 * pi / 180, psi = 0.3;
   EXPECT_TRUE(canStand(incline(theta, psi, 0.8, 0.8), {"block"}));
   EXPECT_FALSE(canStand(incline(theta, psi, 0.8, 0.5), {"block"}));
   EXPECT_FALSE(canStand(incline(theta, psi, 0.5, 0.8), {"block"}));
@@ -171,7 +172,7 @@ TEST(Equilibrium, ContactUsesTheSmallerFriction) {
 
 // Without friction even a 5 deg slope is too steep; a level one is not.
 TEST(Equilibrium, FrictionlessSlopeSlides) {
-  EXPECT_FALSE(canStand(incline(5 * kPi / 180, 0.0, 0.0, 0.0), {"block"}));
+  EXPECT_FALSE(canStand(incline(5 * pi / 180, 0.0, 0.0, 0.0), {"block"}));
   EXPECT_TRUE(canStand(incline(0.0, 0.0, 0.0, 0.0), {"block"}));
 }
 
@@ -179,8 +180,8 @@ TEST(Equilibrium, FrictionlessSlopeSlides) {
 // (1 cos(pi/8) > tan 20 = 0.364) but tips: its COM lies outside its base once
 // tan(theta) > width / height = 0.25. On a 10 deg slope (tan = 0.176) it stands.
 TEST(Equilibrium, TallBlockTipsOnIncline) {
-  EXPECT_FALSE(canStand(incline(20 * kPi / 180, 0.4, 1.0, 1.0, {0.1, 0.1, 0.4}), {"block"}));
-  EXPECT_TRUE(canStand(incline(10 * kPi / 180, 0.4, 1.0, 1.0, {0.1, 0.1, 0.4}), {"block"}));
+  EXPECT_FALSE(canStand(incline(20 * pi / 180, 0.4, 1.0, 1.0, {0.1, 0.1, 0.4}), {"block"}));
+  EXPECT_TRUE(canStand(incline(10 * pi / 180, 0.4, 1.0, 1.0, {0.1, 0.1, 0.4}), {"block"}));
 }
 
 // A box wedged between two static walls (touching both vertical faces, no floor

@@ -23,9 +23,10 @@
 namespace unpile {
 namespace {
 
+using std::numbers::pi;
+
 using nlohmann::json;
 using Ids = std::vector<std::string>;
-constexpr double kPi = std::numbers::pi;
 
 using test::boxJson;
 using test::entry;
@@ -229,7 +230,7 @@ TEST(Support, BridgeWithComOverOnePillarIsSupportedByThatPillarOnly) {
 // Lying cylinders and barrels touch the floor along a line, a band or a short
 // segment right under their COM: they stand, and the floor supports them.
 TEST(Support, LyingCylinderAndBarrelStand) {
-  const Quat roll(Eigen::AngleAxisd(kPi / 2, Vec3::UnitX()));
+  const Quat roll(Eigen::AngleAxisd(pi / 2, Vec3::UnitX()));
   const json cyl = {{"id", "cyl"},
                     {"shape", {{"type", "cylinder"}, {"radius", 0.2}, {"height", 0.6}}},
                     {"pose", {{"position", {-0.5, 0, 0.2}}, {"orientation", quatJson(roll)}}}};
@@ -272,7 +273,7 @@ TEST(Support, CylinderInGrooveIsSupportedByBoth) {
 // Equal 0.4 squares, the upper yawed 30 deg on the lower: the octagon contact is
 // centred under its COM. The lower one supports it.
 TEST(Support, YawedBoxOnBoxIsSupported) {
-  const Quat yaw(Eigen::AngleAxisd(kPi / 6, Vec3::UnitZ()));
+  const Quat yaw(Eigen::AngleAxisd(pi / 6, Vec3::UnitZ()));
   for (SupportAnalysis mode : kBoth) {
     SCOPED_TRACE(name(mode));
     const Analysis a = analyzeJson({{"objects",
@@ -334,7 +335,7 @@ TEST(Support, BoxAcrossTwoBoxesIsSupportedByTheOneUnderItsCom) {
 // y, U's COM is off its only contact point: U cannot be at rest, L can.
 TEST(Support, BoxBalancedOnCrossedEdges) {
   const double h = 0.1 * std::sqrt(2.0);
-  const Quat roll(Eigen::AngleAxisd(kPi / 4, Vec3::UnitX())), pitch(Eigen::AngleAxisd(kPi / 4, Vec3::UnitY()));
+  const Quat roll(Eigen::AngleAxisd(pi / 4, Vec3::UnitX())), pitch(Eigen::AngleAxisd(pi / 4, Vec3::UnitY()));
   for (double dy : {0.0, 0.03}) {
     for (SupportAnalysis mode : kBoth) {
       SCOPED_TRACE(std::string(name(mode)) + " dy " + std::to_string(dy));
@@ -361,7 +362,7 @@ TEST(Support, BoxBalancedOnCrossedEdges) {
 // Upper box yawed 45 deg with its COM at x = 0.25, beyond the lower box's edge
 // x = 0.2: the contact polygon lies in x <= 0.2, so it cannot stand.
 TEST(Support, YawedBoxWithComBeyondItsSupportIsUnstable) {
-  const Quat yaw(Eigen::AngleAxisd(kPi / 4, Vec3::UnitZ()));
+  const Quat yaw(Eigen::AngleAxisd(pi / 4, Vec3::UnitZ()));
   for (SupportAnalysis mode : kBoth) {
     SCOPED_TRACE(name(mode));
     const Analysis a = analyzeJson({{"objects",
@@ -391,7 +392,7 @@ TEST(Support, FloatingBoxIsUnstable) {
 
 // A block on a 30 deg ramp with mu = 0.5 < tan 30 = 0.577 slides off.
 TEST(Support, BlockSlidingOffRampIsUnstable) {
-  const Quat q(Eigen::AngleAxisd(kPi / 6, Vec3::UnitY()));
+  const Quat q(Eigen::AngleAxisd(pi / 6, Vec3::UnitY()));
   json ramp = boxJson("ramp", {2, 1, 0.2}, {0, 0, 0}, q);
   ramp["static"] = true;
   const json block = boxJson("block", {0.2, 0.2, 0.2}, q * Vec3(0, 0, 0.2), q);
@@ -483,7 +484,7 @@ TEST(Support, MassBoundsDecideWhetherThePropSupports) {
 // The scene rotated so that its up is the file's +y, and yawed 37 deg on top
 // (internal = Rz(-37 deg) * original): the answers must be the same by id.
 json toYUp(const json& zup) {
-  const Mat3 R_IS = (Eigen::AngleAxisd(37 * kPi / 180, Vec3::UnitZ()) * Eigen::AngleAxisd(kPi / 2, Vec3::UnitX())).toRotationMatrix();
+  const Mat3 R_IS = (Eigen::AngleAxisd(37 * pi / 180, Vec3::UnitZ()) * Eigen::AngleAxisd(pi / 2, Vec3::UnitX())).toRotationMatrix();
   const Quat q_SI(R_IS.transpose());
   json s = zup;
   const Vec3 up = q_SI * Vec3::UnitZ();
