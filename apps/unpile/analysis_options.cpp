@@ -15,9 +15,13 @@ void addAnalysisOptions(CLI::App& app, AnalysisFlags& flags, bool choose_analysi
                  "gap or penetration within which objects touch, m")
       ->check(positive());
   app.add_option("--contact-band", flags.options.support.contact_band,
-                 "auto model's last step: when the pile cannot stand even with side friction, the contacts of what "
-                 "cannot are found again within this gap, m (not above --contact-tolerance: off)")
+                 "auto model's step after side friction: when the pile cannot stand even with it, the contacts of "
+                 "what cannot are found again within this gap, m (not above --contact-tolerance: off)")
       ->check(nonNegative());
+  app.add_option("--max-friction-scale", flags.options.support.max_friction_scale,
+                 "auto model's last step: when the pile still cannot stand, every friction coefficient is scaled by "
+                 "the least of 1.1, 1.2, ... up to this that lets it (default sqrt(2), Bullet's bound; 1: off)")
+      ->check(between(1.0, 10.0));
   app.add_option("--vertical-tolerance-deg", flags.options.support.statics.vertical_plane_tolerance_deg,
                  "separating planes this close to vertical give no ACT relation")
       ->check(between(0.0, 45.0));

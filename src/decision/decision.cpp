@@ -40,12 +40,28 @@ void Decision::rankSafest() {
 
 namespace {
 
-// The automatic model's last step (SupportOptions::contact_band): the pile cannot
-// stand even with side friction, so the contacts of every pair with an object
-// that cannot stand are found again within the band: pairs that far apart touch,
-// their faces still selected within the contact tolerance. Kept only when the
-// pile then stands.
-void tryContactBand(const Scene& scene, const AnalysisOptions& options, SceneAnalysis& a) {
+// The answer of a later step of the automatic model replaces the analysis, with
+// the LPs of the steps before it counted in.
+void adopt(SupportReport report, SceneAnalysis& a) {
+  report.side_friction_automatic = true;
+  report.lps += a.support.lps;
+  a.support = std::move(report);
+}
+
+// Side friction, fixed: the model of every later step of the automatic model.
+SupportOptions withSideFriction(const SupportOptions& options) {
+  SupportOptions side = options;
+  side.statics.side_friction = true;
+  side.side_friction_when_needed = false;
+  return side;
+}
+
+// The automatic model's step after side friction (SupportOptions::contact_band):
+// the pile cannot stand even with side friction, so the contacts of every pair
+// with an object that cannot stand are found again within the band: pairs that
+// far apart touch, their faces still selected within the contact tolerance.
+// Kept only when the pile then stands.
+bool tryContactBand(const Scene& scene, const AnalysisOptions& options, SceneAnalysis& a) {
   std::vector<char> failing(scene.objects.size(), 0);
   for (int u : a.support.unstable) failing[u] = 1;
   std::vector<Contact> contacts;
@@ -54,20 +70,28 @@ void tryContactBand(const Scene& scene, const AnalysisOptions& options, SceneAna
   ContactOptions band = options.contacts;
   band.band = options.support.contact_band;
   for (Contact& c : findContactsOf(scene, failing, band)) contacts.push_back(std::move(c));
-  SupportOptions side = options.support;
-  side.statics.side_friction = true;
-  side.side_friction_when_needed = false;
+  const SupportOptions side = withSideFriction(options.support);
+  if (!pileStands(scene, contacts, side.statics, a.support.lps)) return false;
   SupportReport banded = analyzeSupport(scene, contacts, side);
-  if (!banded.equilibrium) return;
-  banded.side_friction_automatic = banded.contact_band = true;
-  const LpCounts& before = a.support.lps;
-  banded.lps.plain += before.plain;
-  banded.lps.regional += before.regional;
-  banded.lps.residual += before.residual;
-  banded.lps.columns += before.columns;
-  banded.lps.failed += before.failed;
+  banded.contact_band = true;
+  adopt(std::move(banded), a);
   a.contacts = std::move(contacts);
-  a.support = std::move(banded);
+  return true;
+}
+
+// The last step (SupportOptions::max_friction_scale): the least friction scale,
+// in steps of 0.1, at which the pile as found stands.
+void tryFrictionScale(const Scene& scene, const AnalysisOptions& options, SceneAnalysis& a) {
+  SupportOptions scaled = withSideFriction(options.support);
+  const double max_scale = options.support.max_friction_scale;
+  for (int step = 1; scaled.statics.friction_scale < max_scale; ++step) {
+    scaled.statics.friction_scale = std::min((10 + step) / 10.0, max_scale);
+    if (!pileStands(scene, a.contacts, scaled.statics, a.support.lps)) continue;
+    SupportReport report = analyzeSupport(scene, a.contacts, scaled);
+    report.friction_scale = scaled.statics.friction_scale;
+    adopt(std::move(report), a);
+    return;
+  }
 }
 
 }  // namespace
@@ -76,9 +100,10 @@ SceneAnalysis analyzeScene(const Scene& scene, const AnalysisOptions& options) {
   SceneAnalysis a;
   a.contacts = findContacts(scene, options.contacts);
   a.support = analyzeSupport(scene, a.contacts, options.support);
-  if (!a.support.equilibrium && a.support.side_friction_automatic &&
-      options.support.contact_band > options.contacts.tolerance)
-    tryContactBand(scene, options, a);
+  if (!a.support.equilibrium && a.support.side_friction_automatic) {
+    const bool banded = options.support.contact_band > options.contacts.tolerance && tryContactBand(scene, options, a);
+    if (!banded) tryFrictionScale(scene, options, a);
+  }
   a.decision = decide(scene, a.support);
   return a;
 }

@@ -151,6 +151,7 @@ Plan planByIndex(const Scene& scene, const AnalysisOptions& options) {
       const SceneAnalysis analysis = analyzeScene(rest, options);
       const Decision& decision = analysis.decision;
       statics.side_friction = analysis.support.side_friction;
+      statics.friction_scale = analysis.support.friction_scale;
       still_safe.reset();  // what is left of the previous analysis' list (a reference that failed) is stale
       if (decision.safest.empty()) {
         plan.outcome = PlanOutcome::kCannotStand;

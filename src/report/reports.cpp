@@ -29,6 +29,9 @@ std::string standingNotes(const SceneAnalysis& a) {
     s += "friction across vertical contacts allowed: the pile cannot stand as given without it\n";
   if (a.support.contact_band)
     s += "contacts of what could not stand found within the contact band: the pile cannot stand without them\n";
+  if (a.support.friction_scale > 1.0)
+    s += format("friction coefficients scaled by %g: the pile cannot stand as given with those stated\n",
+                a.support.friction_scale);
   if (!a.support.equilibrium) {
     s += "pile cannot be at rest as given: " + idList(a.support.unstable_ids) + "\n";
     s += "undetermined (not at rest, or touching what is not): " + idList(a.support.undetermined_ids) + "\n";
@@ -107,6 +110,7 @@ nlohmann::json analysisJson(const SceneDocument& doc, const SceneAnalysis& a) {
   return {{"equilibrium", a.support.equilibrium},
           {"friction_model", frictionModelName(a.support)},
           {"friction_model_automatic", a.support.side_friction_automatic},
+          {"friction_scale", a.support.friction_scale},
           {"unstable", a.support.unstable_ids},
           {"undetermined", a.support.undetermined_ids},
           {"contacts", contacts},

@@ -154,7 +154,7 @@ EquilibriumSolver::EquilibriumSolver(const Scene& scene, const std::vector<Conta
     const Contact& c = contacts_[k];
     contacts_of_[c.a].push_back(static_cast<int>(k));
     contacts_of_[c.b].push_back(static_cast<int>(k));
-    const double mu = std::min(scene.objects[c.a].friction, scene.objects[c.b].friction);
+    const double mu = options_.friction_scale * std::min(scene.objects[c.a].friction, scene.objects[c.b].friction);
     Vec3List g;
     if (mu == 0.0 || (!options_.side_friction && isVertical(c.normal, options_))) {
       g.push_back(c.normal);

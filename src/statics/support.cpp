@@ -117,7 +117,22 @@ void findUnstable(EquilibriumSolver& solver, const Scene& scene, SupportReport& 
 
 std::string frictionModelName(const SupportReport& report) {
   if (report.contact_band) return "side_friction_contact_band";
+  if (report.friction_scale > 1.0) return "side_friction_scaled";
   return report.side_friction ? "side_friction" : "thesis";
+}
+
+bool pileStands(const Scene& scene, const std::vector<Contact>& contacts, const StaticsOptions& statics,
+                LpCounts& lps) {
+  EquilibriumSolver solver(scene, contacts, statics);
+  const std::vector<char> nothing(scene.objects.size(), 0);
+  const std::vector<int> movable = scene.movableObjects();
+  // As in analyzeSupport: one body that cannot stand with its neighbours held
+  // shows with small LPs that the pile cannot.
+  const bool stands =
+      std::all_of(movable.begin(), movable.end(), [&](int x) { return solver.canStand({x}, nothing); }) &&
+      solver.setReference(movable, nothing);
+  lps += solver.lpCounts();
+  return stands;
 }
 
 SupportReport analyzeSupport(const Scene& scene, const std::vector<Contact>& contacts, const SupportOptions& options) {

@@ -29,6 +29,9 @@ struct StaticsOptions {
   bool side_friction = false;
   double vertical_plane_tolerance_deg = 1.0;  // planes this close to vertical give no ACT
   double gravity = 9.81;                      // m/s^2, along -z
+  // Every contact's mu is the smaller of its two objects' bounds times this: the
+  // last step of the automatic friction model (SupportOptions::max_friction_scale).
+  double friction_scale = 1.0;
   // Decide large components on regions first (EquilibriumSolver): same answers,
   // far fewer and smaller LPs. Off: every component is one LP, whole.
   bool regional_certificates = true;
@@ -69,6 +72,14 @@ struct LpCounts {
   // LPs CLP stopped on without an answer (numerical trouble, iteration limit):
   // each is taken as "cannot stand", the cautious answer, and reported.
   long failed = 0;
+  LpCounts& operator+=(const LpCounts& other) {
+    plain += other.plain;
+    regional += other.regional;
+    residual += other.residual;
+    columns += other.columns;
+    failed += other.failed;
+    return *this;
+  }
 };
 
 // Answers "can these bodies stand?" for one scene and its contacts. Thread-safe.

@@ -4,6 +4,7 @@
 #include <unpile/statics/equilibrium.hpp>
 
 #include <functional>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -34,6 +35,14 @@ struct SupportOptions {
   // radius (about 5-10 mm for a carton). The answer changes only when the pile
   // then stands. Not above the contact tolerance: no band.
   double contact_band = 0.01;
+  // The step after it (analyzeScene): when the pile still cannot stand, every
+  // friction coefficient is scaled by the least of 1.1, 1.2, ... up to this that
+  // lets it stand, with the contacts as found. A pile seen at rest has at least
+  // the friction that holds it, and stated coefficients are estimates. The bound:
+  // Bullet, which settles generated piles and is the oracle, limits the friction
+  // along each of two tangent directions to mu N separately, up to sqrt(2) mu N
+  // in all. 1: no scaling.
+  double max_friction_scale = std::numbers::sqrt2;
   int threads = 0;  // removals analysed in parallel; 0: all hardware threads
   // Called after each analysed removal, from any thread, serialised.
   std::function<void(int done, int total)> progress;
@@ -57,6 +66,7 @@ struct SupportReport {
   bool side_friction = false;            // the model that answered allowed friction across vertical contacts
   bool side_friction_automatic = false;  // ... because the pile could not stand without it
   bool contact_band = false;             // ... and only with its contacts found within SupportOptions::contact_band
+  double friction_scale = 1.0;           // ... or only with friction coefficients scaled by this (> 1)
   LpCounts lps;
   std::vector<Act> act;
   std::vector<SupportRelation> support;          // sorted by (supporter, supported)
@@ -64,9 +74,15 @@ struct SupportReport {
   std::vector<std::vector<std::string>> supports_ids;
 };
 
-// The model that answered, as reports name it: "thesis", "side_friction" or
-// "side_friction_contact_band".
+// The model that answered, as reports name it: "thesis", "side_friction",
+// "side_friction_contact_band" or "side_friction_scaled".
 std::string frictionModelName(const SupportReport& report);
+
+// Can the scene as given be at rest, every movable object jointly, in `statics`'
+// model? The first step of analyzeSupport alone: a probe of a model before the
+// whole analysis is run in it. Its LPs are added to `lps`.
+bool pileStands(const Scene& scene, const std::vector<Contact>& contacts, const StaticsOptions& statics,
+                LpCounts& lps);
 
 SupportReport analyzeSupport(const Scene& scene, const std::vector<Contact>& contacts,
                              const SupportOptions& options = {});
