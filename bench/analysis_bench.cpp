@@ -226,7 +226,8 @@ const unpile::Scene& settled(const SettledPile& p) {
 
 struct SettledRow {
   int objects = 0, contacts = 0, supp = 0;
-  bool equilibrium = true, side_friction = false;
+  bool equilibrium = true;
+  std::string model;  // the friction model that answered (frictionModelName)
   std::map<std::string, double> cpu;  // s, by mode
   std::map<std::string, unpile::LpCounts> lps;
   std::map<std::string, std::vector<std::vector<int>>> supports;
@@ -265,7 +266,7 @@ void BM_Settled(benchmark::State& state, SettledPile p, std::string mode) {
       if (mode == "cascade") {
         row.supp = static_cast<int>(a.support.support.size());
         row.equilibrium = a.support.equilibrium;
-        row.side_friction = a.support.side_friction;
+        row.model = unpile::frictionModelName(a.support);
       }
       const unpile::LpCounts& lps = a.support.lps;
       state.counters["LPs"] = static_cast<double>(lps.plain + lps.regional + lps.residual);
@@ -314,7 +315,7 @@ void printSettledTable() {
     }
     std::printf("| %s | %d | %d | %s | %s | %d | %s | %s | %ld / %ld / %ld | %.0f | %s | %s | %s | %s |\n",
                 key.first.c_str(), r.objects, r.contacts, r.equilibrium ? "yes" : "no",
-                r.side_friction ? "side friction" : "thesis", r.supp, ms(r, "local").c_str(), ms(r, "cascade").c_str(),
+                r.model.c_str(), r.supp, ms(r, "local").c_str(), ms(r, "cascade").c_str(),
                 lp.plain, lp.regional, lp.residual, count ? static_cast<double>(lp.columns) / count : 0.0,
                 ms(r, "plain").c_str(), same.c_str(), ms(r, "oracle").c_str(), ratio.c_str());
   }

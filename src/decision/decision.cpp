@@ -81,7 +81,7 @@ bool tryContactBand(const Scene& scene, const AnalysisOptions& options, SceneAna
 
 // The last step (SupportOptions::max_friction_scale): the least friction scale,
 // in steps of 0.1, at which the pile as found stands.
-void tryFrictionScale(const Scene& scene, const AnalysisOptions& options, SceneAnalysis& a) {
+bool tryFrictionScale(const Scene& scene, const AnalysisOptions& options, SceneAnalysis& a) {
   SupportOptions scaled = withSideFriction(options.support);
   const double max_scale = options.support.max_friction_scale;
   for (int step = 1; scaled.statics.friction_scale < max_scale; ++step) {
@@ -90,8 +90,9 @@ void tryFrictionScale(const Scene& scene, const AnalysisOptions& options, SceneA
     SupportReport report = analyzeSupport(scene, a.contacts, scaled);
     report.friction_scale = scaled.statics.friction_scale;
     adopt(std::move(report), a);
-    return;
+    return true;
   }
+  return false;
 }
 
 }  // namespace
@@ -99,10 +100,15 @@ void tryFrictionScale(const Scene& scene, const AnalysisOptions& options, SceneA
 SceneAnalysis analyzeScene(const Scene& scene, const AnalysisOptions& options) {
   SceneAnalysis a;
   a.contacts = findContacts(scene, options.contacts);
-  a.support = analyzeSupport(scene, a.contacts, options.support);
+  // The removals of a pile that cannot stand are analysed only once no later
+  // step of the automatic model lets it stand.
+  SupportOptions first = options.support;
+  first.removals_when_unstable = !options.support.side_friction_when_needed || options.support.statics.side_friction;
+  a.support = analyzeSupport(scene, a.contacts, first);
   if (!a.support.equilibrium && a.support.side_friction_automatic) {
-    const bool banded = options.support.contact_band > options.contacts.tolerance && tryContactBand(scene, options, a);
-    if (!banded) tryFrictionScale(scene, options, a);
+    const bool stands = (options.support.contact_band > options.contacts.tolerance && tryContactBand(scene, options, a)) ||
+                        tryFrictionScale(scene, options, a);
+    if (!stands) adopt(analyzeSupport(scene, a.contacts, withSideFriction(options.support)), a);
   }
   a.decision = decide(scene, a.support);
   return a;

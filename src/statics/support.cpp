@@ -162,6 +162,12 @@ SupportReport analyzeSupport(const Scene& scene, const std::vector<Contact>& con
   if (!report.equilibrium) findUnstable(*solver, scene, report);
   report.side_friction = statics.side_friction;
   report.act = actRelations(contacts, statics);
+  if (!report.equilibrium && !options.removals_when_unstable) {
+    report.unstable_ids = scene.idsOf(report.unstable);
+    report.undetermined_ids = scene.idsOf(report.undetermined);
+    report.lps = solver->lpCounts();
+    return report;
+  }
 
   // Which objects to test for removal: every object with a contact.
   std::vector<int> candidates;

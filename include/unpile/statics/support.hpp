@@ -43,6 +43,10 @@ struct SupportOptions {
   // along each of two tangent directions to mu N separately, up to sqrt(2) mu N
   // in all. 1: no scaling.
   double max_friction_scale = std::numbers::sqrt2;
+  // Off: a pile that cannot stand as given gets its unstable and undetermined
+  // objects only, no removal answers (for a caller that tries other models
+  // first, as analyzeScene does).
+  bool removals_when_unstable = true;
   int threads = 0;  // removals analysed in parallel; 0: all hardware threads
   // Called after each analysed removal, from any thread, serialised.
   std::function<void(int done, int total)> progress;
