@@ -137,8 +137,9 @@ void bindAnalysisResult(py::module_& m) {
       .def_property_readonly("friction_model", [](const AnalysisResult& a) {
         return frictionModelName(a.analysis.support);
       })
-      .def_property_readonly("friction_scale", [](const AnalysisResult& a) { return a.analysis.support.friction_scale; },
-                             "the factor on every friction coefficient of the model that answered")
+      .def_property_readonly(
+          "friction_scale", [](const AnalysisResult& a) { return a.analysis.support.friction_scale; },
+          "the factor on every friction coefficient of the model that answered")
       .def_property_readonly("unstable", [](const AnalysisResult& a) {
         return a.analysis.support.unstable_ids;
       })

@@ -102,13 +102,14 @@ SceneAnalysis analyzeScene(const Scene& scene, const AnalysisOptions& options) {
   a.contacts = findContacts(scene, options.contacts);
   // The removals of a pile that cannot stand are analysed only once no later
   // step of the automatic model lets it stand.
+  const bool automatic = options.support.side_friction_when_needed && !options.support.statics.side_friction;
   SupportOptions first = options.support;
-  first.removals_when_unstable = !options.support.side_friction_when_needed || options.support.statics.side_friction;
+  first.removals_when_unstable = options.support.removals_when_unstable && !automatic;
   a.support = analyzeSupport(scene, a.contacts, first);
-  if (!a.support.equilibrium && a.support.side_friction_automatic) {
-    const bool stands = (options.support.contact_band > options.contacts.tolerance && tryContactBand(scene, options, a)) ||
-                        tryFrictionScale(scene, options, a);
-    if (!stands) adopt(analyzeSupport(scene, a.contacts, withSideFriction(options.support)), a);
+  if (!a.support.equilibrium && automatic) {
+    const bool banded = options.support.contact_band > options.contacts.tolerance && tryContactBand(scene, options, a);
+    if (!banded && !tryFrictionScale(scene, options, a))
+      adopt(analyzeSupport(scene, a.contacts, withSideFriction(options.support)), a);
   }
   a.decision = decide(scene, a.support);
   return a;

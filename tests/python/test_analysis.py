@@ -34,6 +34,7 @@ def test_stack_of_three_by_id():
     # Analytic: in a stack A < B < C on the floor, A supports B and C, B supports C, C is the only safe one.
     analysis = unpile.analyze(unpile.load_scene(ANALYSIS / "stack3.json"))
     assert analysis.equilibrium and analysis.unstable == []
+    assert analysis.friction_model == "thesis" and analysis.friction_scale == 1.0
     assert analysis.safest == ["C"]
     costs = {o.id: (o.cost, o.supports, o.safe, o.determined) for o in analysis.objects}
     assert costs == {"A": (2, ["B", "C"], False, True), "B": (1, ["C"], False, True), "C": (0, [], True, True)}
