@@ -16,6 +16,7 @@
 // btConvexHullShape of exactly our vertices. Results: docs/benchmarks.md.
 #include <unpile/geometry/sat.hpp>
 
+#include "../tests/common/random.hpp"
 #include "thread_cpu_clock.hpp"
 
 #include <BulletCollision/CollisionShapes/btBoxShape.h>
@@ -27,7 +28,6 @@
 #include <cstdint>
 #include <memory>
 #include <numbers>
-#include <random>
 #include <stdexcept>
 #include <vector>
 
@@ -36,32 +36,7 @@ namespace {
 
 constexpr int kPairs = 1024;
 
-// Deterministic random numbers (the standard distributions are implementation-defined).
-class Random {
- public:
-  explicit Random(std::uint64_t seed) : engine_(seed) {}
-  double uniform() { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }
-  double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
-  int index(int n) { return static_cast<int>(uniform() * n); }
-  double gaussian() {
-    const double u1 = 1.0 - uniform(), u2 = uniform();
-    return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
-  }
-  Mat3 rotation() {
-    Quat q(gaussian(), gaussian(), gaussian(), gaussian());
-    q.normalize();
-    return q.toRotationMatrix();
-  }
-  Vec3 inBall(double radius) {
-    for (;;) {
-      const Vec3 v(uniform(-1, 1), uniform(-1, 1), uniform(-1, 1));
-      if (v.squaredNorm() <= 1.0) return radius * v;
-    }
-  }
-
- private:
-  std::mt19937_64 engine_;
-};
+using test::Random;  // the tests' random cases (tests/common/random.hpp)
 
 struct Body {
   ConvexPolyhedron hull;
