@@ -224,7 +224,7 @@ void checkPair(const Body& a, const Isometry3& X_WA, const Body& b, const Isomet
   }
 }
 
-// test::Random overlapping placements: B anywhere in a ball about A, kept if they overlap.
+// Random overlapping placements: B anywhere in a ball about A, kept if they overlap.
 // One pair in ten has parallel axes (stacked or side by side), as in real piles.
 template <typename Pick>
 void runPairs(int count, std::uint64_t seed, Pick pick, Statistics& s, const char* name) {
