@@ -194,22 +194,26 @@ void ConvexPolyhedron::finish() {
     const Face& f = faces_[face];
     face_axes.add(f.normal);
     for (size_t i = 0; i < f.vertices.size(); ++i) {
-      int a = f.vertices[i], b = f.vertices[(i + 1) % f.vertices.size()];
-      if (a > b) std::swap(a, b);
+      const int from = f.vertices[i], to = f.vertices[(i + 1) % f.vertices.size()];
+      const auto [a, b] = std::minmax(from, to);
       const auto [it, inserted] = edge_index.emplace(std::make_pair(a, b), static_cast<int>(edges_.size()));
       face_edges_[face].push_back(it->second);
       if (!inserted) {  // the edge's second face: now its arc is known
         EdgeArc& arc = edge_arcs_[it->second];
         arc.face2 = face;
-        arc.axis = faces_[arc.face1].normal.cross(f.normal).normalized();
-        arc.half_angle_secant = std::sqrt(2.0 / (1.0 + faces_[arc.face1].normal.dot(f.normal)));
+        // 1 + n1.n2 rounds to zero or below on a sliver (faces back to back):
+        // the secant is then unbounded, never NaN.
+        arc.half_angle_secant = std::sqrt(2.0 / std::max(1.0 + faces_[arc.face1].normal.dot(f.normal), 0.0));
         largest_half_angle_secant_ = std::max(largest_half_angle_secant_, arc.half_angle_secant);
         continue;
       }
       vertex_edges_[a].push_back(it->second);
       vertex_edges_[b].push_back(it->second);
       edges_.emplace_back(a, b);
-      edge_arcs_.push_back({face, -1, Vec3::Zero(), 1.0});
+      // n1 x n2 points along the edge as face1 (counter-clockwise) runs it.
+      // Taken from the edge itself: the cross product of the normals is
+      // rounding noise when they are nearly opposite (a sliver).
+      edge_arcs_.push_back({face, -1, (vertices_[to] - vertices_[from]).normalized(), 1.0});
       edge_directions.add((vertices_[b] - vertices_[a]).normalized());
     }
   }

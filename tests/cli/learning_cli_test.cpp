@@ -10,9 +10,12 @@ namespace {
 
 class LearningCli : public Cli {
  protected:
-  // Four small generated piles on a pallet (stacked, so some pairs support).
+  // Four small generated piles on a pallet, dropped upright so that they
+  // stack and some visible pairs support (a dozen of 144 rows; dropped at
+  // random orientations they spread out and as few as none do).
   void generatePiles() const {
-    const Result g = run("generate --count 2 --kind box,mix --objects 12 --container pallet --out-dir piles --threads 1");
+    const Result g =
+        run("generate --count 2 --kind box,mix --objects 12 --upright --container pallet --out-dir piles --threads 1");
     ASSERT_EQ(g.status, 0) << g.err;
   }
 };

@@ -34,7 +34,10 @@ class FuzzInput {
   // A unit quaternion, or the identity for about a third of the inputs (axis-aligned cases).
   Quat orientation() {
     if (byte() % 3 == 0) return Quat::Identity();
-    Quat q(symmetric(1.0), symmetric(1.0), symmetric(1.0), symmetric(1.0));
+    // Read in sequence: the order of a call's arguments is the compiler's
+    // choice, and the corpus must replay the same case under gcc and clang.
+    const double w = symmetric(1.0), x = symmetric(1.0), y = symmetric(1.0), z = symmetric(1.0);
+    Quat q(w, x, y, z);
     if (q.norm() < 1e-3) return Quat::Identity();
     return q.normalized();
   }

@@ -21,10 +21,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   for (int i = 0; i < boxes; ++i) {
     SceneObject o;
     o.id = "b" + std::to_string(i);
-    const Vec3 size(in.logUniform(0.01, 1.0), in.logUniform(0.01, 1.0), in.logUniform(0.01, 1.0));
+    // Each number read in its own statement: argument order is the compiler's choice.
+    const double x = in.logUniform(0.01, 1.0), y = in.logUniform(0.01, 1.0);
+    const Vec3 size(x, y, in.logUniform(0.01, 1.0));
     o.shape = Shape(ConvexPolyhedron::box(size));
     o.X_WO.linear() = in.orientation().toRotationMatrix();
-    o.X_WO.translation() = Vec3(in.symmetric(0.5), in.symmetric(0.5), 0.5 + in.symmetric(0.5));
+    const double px = in.symmetric(0.5), py = in.symmetric(0.5);
+    o.X_WO.translation() = Vec3(px, py, 0.5 + in.symmetric(0.5));
     o.mass_min = in.logUniform(1e-3, 1e5);
     o.mass_max = o.mass_min * in.logUniform(1.0, 10.0);
     o.friction = in.byte() / 255.0 * 2.0;

@@ -73,7 +73,7 @@ TEST(Polyhedron, HillClimbingSupportMatchesScan) {
 }
 
 // Each edge's arc joins the normals of the two faces that contain it, and its
-// axis runs along the edge; each vertex lists exactly its edges.
+// axis runs along the edge, as n1 x n2; each vertex lists exactly its edges.
 TEST(Polyhedron, EdgeArcsJoinTheFacesOfEachEdge) {
   const ConvexPolyhedron barrel = ConvexPolyhedron::barrel(0.25, 0.3, 0.8, 36);
   ASSERT_EQ(barrel.edgeArcs().size(), barrel.edges().size());
@@ -89,6 +89,9 @@ TEST(Polyhedron, EdgeArcsJoinTheFacesOfEachEdge) {
     }
     EXPECT_NEAR(arc.axis.norm(), 1.0, 1e-12);
     EXPECT_LT(arc.axis.cross(barrel.vertices()[b] - barrel.vertices()[a]).norm(), 1e-12);
+    // Oriented as n1 x n2, so that the arc runs counter-clockwise about it from face1 to face2.
+    const Vec3 n1_x_n2 = barrel.faces()[arc.face1].normal.cross(barrel.faces()[arc.face2].normal);
+    EXPECT_NEAR(arc.axis.dot(n1_x_n2), n1_x_n2.norm(), 1e-12);
     for (const int v : {a, b}) {
       const std::vector<int>& edges = barrel.vertexEdges()[v];
       EXPECT_NE(std::find(edges.begin(), edges.end(), static_cast<int>(e)), edges.end());

@@ -334,5 +334,38 @@ TEST(SatReference, Random36GonPairsAgreeWithBulletEpa) {
   EXPECT_LE(s.bullet_failed + s.bullet_inaccurate, s.pairs / 100);
 }
 
+// Slivers: a triangle of 2-10 m with a fourth vertex a hair (1e-10 to 1e-3 m)
+// off its plane, so two faces lie back to back and their edges' Gauss-map arcs
+// span half a turn. fuzz_sat found such a pair whose depth depended on the
+// order of (A, B): the arcs' secant was NaN, which let a bound drop the
+// deciding edge pair. Both orders must give the Minkowski hull's answer,
+// overlapping or apart (the least facet exit either way).
+TEST(SatReference, SliversAgreeWithTheMinkowskiHullInBothOrders) {
+  test::Random random(20261225);
+  int overlapping = 0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    const double size = random.uniform(2.0, 10.0), thickness = std::pow(10.0, random.uniform(-10.0, -3.0));
+    Vec3List corners{random.inBall(size), random.inBall(size), random.inBall(size)};
+    const Vec3 normal = (corners[1] - corners[0]).cross(corners[2] - corners[0]).normalized();
+    const Vec3 shift = random.inBall(0.3 * size);  // within the plane
+    corners.push_back((corners[0] + corners[1] + corners[2]) / 3.0 + shift - shift.dot(normal) * normal +
+                      thickness * normal);
+    const ConvexPolyhedron sliver = ConvexPolyhedron::hull(corners);
+    Vec3List cloud;
+    for (int k = 0; k < 5; ++k) cloud.push_back(random.inBall(size));
+    const ConvexPolyhedron other = ConvexPolyhedron::hull(cloud);
+    const Isometry3 X_WA = pose(random.inBall(size), random.rotation());
+    const Isometry3 X_WB = pose(random.inBall(size), random.rotation());
+    const double ab = penetration(sliver, X_WA, other, X_WB, SatMode::kAllAxes).depth;
+    const double ba = penetration(other, X_WB, sliver, X_WA, SatMode::kAllAxes).depth;
+    const double exact = minkowskiDepth(worldVertices(sliver, X_WA), worldVertices(other, X_WB));
+    ASSERT_NEAR(ab, exact, kExactTolerance * size) << trial;
+    ASSERT_NEAR(ba, exact, kExactTolerance * size) << trial;
+    overlapping += exact > 0.0 ? 1 : 0;
+  }
+  EXPECT_GT(overlapping, 200);
+  EXPECT_LT(overlapping, 1800);
+}
+
 }  // namespace
 }  // namespace unpile
