@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <climits>
+#include <iterator>
 
 namespace unpile {
 
@@ -48,12 +49,21 @@ void adopt(SupportReport report, SceneAnalysis& a) {
   a.support = std::move(report);
 }
 
-// Side friction, fixed: the model of every later step of the automatic model.
-SupportOptions withSideFriction(const SupportOptions& options) {
+// Side friction, fixed: the model of every later step of the automatic model,
+// each a probe that answers in full only when the pile stands in it.
+SupportOptions laterStep(const SupportOptions& options) {
   SupportOptions side = options;
   side.statics.side_friction = true;
   side.side_friction_when_needed = false;
+  side.when_unstable = SupportOptions::WhenUnstable::kNothing;
   return side;
+}
+
+// Whether two contact lists give the same LP: the same pairs, normals and points.
+bool samePointSets(const std::vector<Contact>& x, const std::vector<Contact>& y) {
+  return std::equal(x.begin(), x.end(), y.begin(), y.end(), [](const Contact& p, const Contact& q) {
+    return p.a == q.a && p.b == q.b && p.normal == q.normal && p.points == q.points;
+  });
 }
 
 // The automatic model's step after side friction (SupportOptions::contact_band):
@@ -64,15 +74,18 @@ SupportOptions withSideFriction(const SupportOptions& options) {
 bool tryContactBand(const Scene& scene, const AnalysisOptions& options, SceneAnalysis& a) {
   std::vector<char> failing(scene.objects.size(), 0);
   for (int u : a.support.unstable) failing[u] = 1;
-  std::vector<Contact> contacts;
-  for (const Contact& c : a.contacts)
-    if (!failing[c.a] && !failing[c.b]) contacts.push_back(c);
+  std::vector<Contact> contacts, before;
+  for (const Contact& c : a.contacts) (failing[c.a] || failing[c.b] ? before : contacts).push_back(c);
   ContactOptions band = options.contacts;
   band.band = options.support.contact_band;
-  for (Contact& c : findContactsOf(scene, failing, band)) contacts.push_back(std::move(c));
-  const SupportOptions side = withSideFriction(options.support);
-  if (!pileStands(scene, contacts, side.statics, a.support.lps)) return false;
-  SupportReport banded = analyzeSupport(scene, contacts, side);
+  std::vector<Contact> found = findContactsOf(scene, failing, band);
+  if (samePointSets(found, before)) return false;  // the LP that could not stand, again
+  contacts.insert(contacts.end(), std::make_move_iterator(found.begin()), std::make_move_iterator(found.end()));
+  SupportReport banded = analyzeSupport(scene, contacts, laterStep(options.support));
+  if (!banded.equilibrium) {
+    a.support.lps += banded.lps;
+    return false;
+  }
   banded.contact_band = true;
   adopt(std::move(banded), a);
   a.contacts = std::move(contacts);
@@ -82,12 +95,15 @@ bool tryContactBand(const Scene& scene, const AnalysisOptions& options, SceneAna
 // The last step (SupportOptions::max_friction_scale): the least friction scale,
 // in steps of 0.1, at which the pile as found stands.
 bool tryFrictionScale(const Scene& scene, const AnalysisOptions& options, SceneAnalysis& a) {
-  SupportOptions scaled = withSideFriction(options.support);
+  SupportOptions scaled = laterStep(options.support);
   const double max_scale = options.support.max_friction_scale;
   for (int step = 1; scaled.statics.friction_scale < max_scale; ++step) {
     scaled.statics.friction_scale = std::min((10 + step) / 10.0, max_scale);
-    if (!pileStands(scene, a.contacts, scaled.statics, a.support.lps)) continue;
     SupportReport report = analyzeSupport(scene, a.contacts, scaled);
+    if (!report.equilibrium) {
+      a.support.lps += report.lps;
+      continue;
+    }
     report.friction_scale = scaled.statics.friction_scale;
     adopt(std::move(report), a);
     return true;
@@ -104,12 +120,15 @@ SceneAnalysis analyzeScene(const Scene& scene, const AnalysisOptions& options) {
   // step of the automatic model lets it stand.
   const bool automatic = options.support.side_friction_when_needed && !options.support.statics.side_friction;
   SupportOptions first = options.support;
-  first.removals_when_unstable = options.support.removals_when_unstable && !automatic;
+  if (automatic) first.when_unstable = SupportOptions::WhenUnstable::kUnstableObjects;
   a.support = analyzeSupport(scene, a.contacts, first);
   if (!a.support.equilibrium && automatic) {
     const bool banded = options.support.contact_band > options.contacts.tolerance && tryContactBand(scene, options, a);
-    if (!banded && !tryFrictionScale(scene, options, a))
-      adopt(analyzeSupport(scene, a.contacts, withSideFriction(options.support)), a);
+    if (!banded && !tryFrictionScale(scene, options, a)) {
+      SupportOptions side = laterStep(options.support);
+      side.when_unstable = options.support.when_unstable;
+      adopt(analyzeSupport(scene, a.contacts, side), a);
+    }
   }
   a.decision = decide(scene, a.support);
   return a;

@@ -121,20 +121,6 @@ std::string frictionModelName(const SupportReport& report) {
   return report.side_friction ? "side_friction" : "thesis";
 }
 
-bool pileStands(const Scene& scene, const std::vector<Contact>& contacts, const StaticsOptions& statics,
-                LpCounts& lps) {
-  EquilibriumSolver solver(scene, contacts, statics);
-  const std::vector<char> nothing(scene.objects.size(), 0);
-  const std::vector<int> movable = scene.movableObjects();
-  // As in analyzeSupport: one body that cannot stand with its neighbours held
-  // shows with small LPs that the pile cannot.
-  const bool stands =
-      std::all_of(movable.begin(), movable.end(), [&](int x) { return solver.canStand({x}, nothing); }) &&
-      solver.setReference(movable, nothing);
-  lps += solver.lpCounts();
-  return stands;
-}
-
 SupportReport analyzeSupport(const Scene& scene, const std::vector<Contact>& contacts, const SupportOptions& options) {
   const int n = static_cast<int>(scene.objects.size());
   SupportReport report;
@@ -145,10 +131,11 @@ SupportReport analyzeSupport(const Scene& scene, const std::vector<Contact>& con
   const std::vector<char> nothing(n, 0);
   const std::vector<int> movable = scene.movableObjects();
   const bool may_add_side_friction = options.side_friction_when_needed && !statics.side_friction;
-  if (may_add_side_friction) {
-    // A body that cannot stand even with its neighbours held shows at once that
-    // the pile cannot (a relaxation of the pile's LP): small LPs instead of a
-    // whole-pile one that has to prove infeasibility.
+  if (may_add_side_friction || options.when_unstable == SupportOptions::WhenUnstable::kNothing) {
+    // Where the pile may well not stand (another model is tried then, or this
+    // is a probe): a body that cannot stand even with its neighbours held
+    // shows at once that the pile cannot (a relaxation of the pile's LP), by
+    // small LPs instead of a whole-pile one that has to prove infeasibility.
     report.equilibrium =
         std::all_of(movable.begin(), movable.end(), [&](int x) { return solver->canStand({x}, nothing); });
   }
@@ -159,10 +146,14 @@ SupportReport analyzeSupport(const Scene& scene, const std::vector<Contact>& con
     report.side_friction_automatic = true;
     report.equilibrium = solver->setReference(movable, nothing);
   }
-  if (!report.equilibrium) findUnstable(*solver, scene, report);
   report.side_friction = statics.side_friction;
+  if (!report.equilibrium && options.when_unstable == SupportOptions::WhenUnstable::kNothing) {
+    report.lps = solver->lpCounts();
+    return report;
+  }
+  if (!report.equilibrium) findUnstable(*solver, scene, report);
   report.act = actRelations(contacts, statics);
-  if (!report.equilibrium && !options.removals_when_unstable) {
+  if (!report.equilibrium && options.when_unstable == SupportOptions::WhenUnstable::kUnstableObjects) {
     report.unstable_ids = scene.idsOf(report.unstable);
     report.undetermined_ids = scene.idsOf(report.undetermined);
     report.lps = solver->lpCounts();

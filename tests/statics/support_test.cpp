@@ -417,6 +417,39 @@ TEST(Support, StaircaseWithJointComBeyondItsSupportIsNotAtRest) {
   }
 }
 
+// SupportOptions::when_unstable, on the staircase with a stack of two boxes
+// beside it (1 m away: no contact): what a pile that cannot stand reports.
+TEST(Support, WhenUnstableChoosesWhatTheReportHolds) {
+  json s = test::readAnalysisJson("staircase.json");
+  s["objects"].push_back(boxJson("low", {0.4, 0.4, 0.2}, {1.2, 0, 0.1}));
+  s["objects"].push_back(boxJson("top", {0.4, 0.4, 0.2}, {1.2, 0, 0.3}));
+  const SceneDocument doc = parseScene(s, "support_test");
+  const std::vector<Contact> contacts = findContacts(doc.scene);
+  auto report = [&](SupportOptions::WhenUnstable when) {
+    SupportOptions options;
+    options.side_friction_when_needed = false;
+    options.when_unstable = when;
+    return analyzeSupport(doc.scene, contacts, options);
+  };
+  const SupportReport everything = report(SupportOptions::WhenUnstable::kEverything);
+  const SupportReport objects = report(SupportOptions::WhenUnstable::kUnstableObjects);
+  const SupportReport nothing = report(SupportOptions::WhenUnstable::kNothing);
+  for (const SupportReport* r : {&everything, &objects, &nothing}) EXPECT_FALSE(r->equilibrium);
+  for (const SupportReport* r : {&everything, &objects}) {
+    EXPECT_EQ(r->unstable_ids, (Ids{"B", "C"}));
+    EXPECT_EQ(r->undetermined_ids, (Ids{"A", "B", "C"}));
+    EXPECT_FALSE(r->act.empty());
+  }
+  const int low = 4;
+  ASSERT_EQ(doc.scene.objects[low].id, "low");
+  EXPECT_EQ(everything.supports_ids.at(low), Ids{"top"});  // the stack apart is answered
+  EXPECT_TRUE(objects.supports_ids.empty());
+  EXPECT_TRUE(nothing.unstable.empty());
+  EXPECT_TRUE(nothing.act.empty());
+  EXPECT_TRUE(nothing.supports_ids.empty());
+  EXPECT_EQ(nothing.lps.residual, 0);  // nobody was blamed
+}
+
 // The same staircase with B heavy enough (m_B >= 2.8 m_C possible) is at rest.
 TEST(Support, StaircaseWithHeavyMiddleIsAtRest) {
   json s = test::readAnalysisJson("staircase.json");

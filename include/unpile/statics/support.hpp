@@ -43,10 +43,13 @@ struct SupportOptions {
   // along each of two tangent directions to mu N separately, up to sqrt(2) mu N
   // in all. 1: no scaling.
   double max_friction_scale = std::numbers::sqrt2;
-  // Off: a pile that cannot stand as given gets its unstable and undetermined
-  // objects only, no removal answers (for a caller that tries other models
-  // first, as analyzeScene does).
-  bool removals_when_unstable = true;
+  // What the report of a pile that cannot stand as given holds: kEverything,
+  // its unstable and undetermined objects and the removal answers of the rest;
+  // kUnstableObjects, those objects only; kNothing, only equilibrium = false (a
+  // probe of a model, as analyzeScene's later steps are: a pile that stands
+  // gets its whole analysis, from the solution that showed it stands).
+  enum class WhenUnstable { kEverything, kUnstableObjects, kNothing };
+  WhenUnstable when_unstable = WhenUnstable::kEverything;
   int threads = 0;  // removals analysed in parallel; 0: all hardware threads
   // Called after each analysed removal, from any thread, serialised.
   std::function<void(int done, int total)> progress;
@@ -81,12 +84,6 @@ struct SupportReport {
 // The model that answered, as reports name it: "thesis", "side_friction",
 // "side_friction_contact_band" or "side_friction_scaled".
 std::string frictionModelName(const SupportReport& report);
-
-// Can the scene as given be at rest, every movable object jointly, in `statics`'
-// model? The first step of analyzeSupport alone: a probe of a model before the
-// whole analysis is run in it. Its LPs are added to `lps`.
-bool pileStands(const Scene& scene, const std::vector<Contact>& contacts, const StaticsOptions& statics,
-                LpCounts& lps);
 
 SupportReport analyzeSupport(const Scene& scene, const std::vector<Contact>& contacts,
                              const SupportOptions& options = {});
