@@ -57,7 +57,7 @@ class StillSafe {
       const int pick = highest(scene_, candidates_);
       std::erase(candidates_, pick);
       gone.push_back(pick);
-      if (fallingAfterRemoval(solver_, scene_, gone).empty()) {
+      if (!firstToMove(solver_, scene_, gone)) {
         std::vector<char> after = removed;
         after[pick] = 1;
         if (!solver_.advanceReference(left(after), after)) candidates_.clear();
@@ -122,12 +122,12 @@ Plan planByIndex(const Scene& scene, const AnalysisOptions& options) {
       const EquilibriumSolver solver(rest, contacts, statics);
       const int held = local(in_hand);
       std::vector<int> free_while_held;
-      if (fallingAfterRemoval(solver, rest, {held}).empty()) {
+      if (!firstToMove(solver, rest, {held})) {
         step.object = in_hand;
         in_hand = -1;
       } else {
         for (int z = 0; z < static_cast<int>(rest.objects.size()); ++z)
-          if (!rest.objects[z].is_static && z != held && fallingAfterRemoval(solver, rest, {z}, {held}).empty())
+          if (!rest.objects[z].is_static && z != held && !firstToMove(solver, rest, {z}, {held}))
             free_while_held.push_back(z);
         if (free_while_held.empty()) {
           step.object = in_hand;
@@ -148,7 +148,13 @@ Plan planByIndex(const Scene& scene, const AnalysisOptions& options) {
     } else if (const std::optional<int> next = still_safe ? still_safe->take(removed) : std::nullopt) {
       step.object = *next;
     } else {
-      const SceneAnalysis analysis = analyzeScene(rest, options);
+      // Which removals are safe is all a step needs; the costs of the unsafe
+      // ones only when none is.
+      AnalysisOptions safety = options;
+      safety.support.first_mover_only = true;
+      SceneAnalysis analysis = analyzeScene(rest, safety);
+      if (analysis.decision.safest.empty() || !analysis.support.supports[analysis.decision.safest.front()].empty())
+        analysis = analyzeScene(rest, options);
       const Decision& decision = analysis.decision;
       statics.side_friction = analysis.support.side_friction;
       statics.friction_scale = analysis.support.friction_scale;
@@ -182,7 +188,7 @@ Plan planByIndex(const Scene& scene, const AnalysisOptions& options) {
         for (int k : order) {
           const ObjectDecision& candidate = decision.objects[k];
           for (int held : candidate.supports)
-            if (!step.hold && fallingAfterRemoval(solver, rest, {candidate.object}, {held}).empty()) {
+            if (!step.hold && !firstToMove(solver, rest, {candidate.object}, {held})) {
               step.object = original[candidate.object];
               step.cost = candidate.cost;
               step.hold = original[held];

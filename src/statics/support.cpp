@@ -42,10 +42,10 @@ std::vector<int> componentOf(const EquilibriumSolver& solver, const Scene& scene
   return component;
 }
 
-}  // namespace
-
-std::vector<int> fallingAfterRemoval(const EquilibriumSolver& solver, const Scene& scene,
-                                     const std::vector<int>& removed_objects, const std::vector<int>& held) {
+// The cascade of fallingAfterRemoval; with `first_only`, it stops at the first
+// object that falls.
+std::vector<int> cascade(const EquilibriumSolver& solver, const Scene& scene, const std::vector<int>& removed_objects,
+                         const std::vector<int>& held, bool first_only) {
   const int n = static_cast<int>(scene.objects.size());
   std::vector<char> removed(n, 0), blocked(n, 0);  // blocked: not free to move (static, held or gone)
   for (int i = 0; i < n; ++i) blocked[i] = scene.objects[i].is_static;
@@ -65,7 +65,10 @@ std::vector<int> fallingAfterRemoval(const EquilibriumSolver& solver, const Scen
     while (!frontier.empty()) {
       const int x = frontier.back();
       frontier.pop_back();
-      if (!blocked[x] && !solver.canStand({x}, removed)) fall(x);
+      if (!blocked[x] && !solver.canStand({x}, removed)) {
+        if (first_only) return {x};
+        fall(x);
+      }
     }
     // Joint check of what the removals touched; who must fall goes too.
     std::vector<int> seeds;
@@ -76,10 +79,24 @@ std::vector<int> fallingAfterRemoval(const EquilibriumSolver& solver, const Scen
     if (solver.canStand(component, removed)) break;
     const std::vector<int> failing = solver.leastResidualFailures(component, removed);
     if (failing.empty()) break;  // infeasible only within LP tolerance
+    if (first_only) return {failing.front()};
     for (int x : failing) fall(x);
   }
   std::sort(fallen.begin(), fallen.end());
   return fallen;
+}
+
+}  // namespace
+
+std::vector<int> fallingAfterRemoval(const EquilibriumSolver& solver, const Scene& scene,
+                                     const std::vector<int>& removed, const std::vector<int>& held) {
+  return cascade(solver, scene, removed, held, false);
+}
+
+std::optional<int> firstToMove(const EquilibriumSolver& solver, const Scene& scene, const std::vector<int>& removed,
+                               const std::vector<int>& held) {
+  const std::vector<int> first = cascade(solver, scene, removed, held, true);
+  return first.empty() ? std::nullopt : std::optional<int>(first.front());
 }
 
 namespace {
@@ -176,11 +193,16 @@ SupportReport analyzeSupport(const Scene& scene, const std::vector<Contact>& con
     removed[z] = 1;
     for (int u : report.unstable) removed[u] = 1;
     for (int x : neighbours(*solver, scene, z))
-      if (!removed[x] && !solver->canStand({x}, removed)) direct[z].push_back(x);
+      if (!removed[x] && !solver->canStand({x}, removed)) {
+        direct[z].push_back(x);
+        if (options.first_mover_only) break;
+      }
     if (options.analysis == SupportAnalysis::kCascade) {
       std::vector<int> gone = report.unstable;
       gone.push_back(z);
-      falls[z] = fallingAfterRemoval(*solver, scene, gone);
+      if (!options.first_mover_only) falls[z] = fallingAfterRemoval(*solver, scene, gone);
+      else if (!direct[z].empty()) falls[z] = direct[z];
+      else falls[z] = cascade(*solver, scene, gone, {}, true);
     }
     if (options.progress) {
       const std::lock_guard<std::mutex> lock(progress_mutex);

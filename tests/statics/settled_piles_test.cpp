@@ -10,6 +10,7 @@
 
 #include "../common/test_scenes.hpp"
 
+#include <algorithm>
 #include <memory>
 #include <string>
 #include <vector>
@@ -38,6 +39,36 @@ void expectSameReport(const SupportReport& a, const SupportReport& b) {
   EXPECT_EQ(a.unstable, b.unstable);
   EXPECT_EQ(a.undetermined, b.undetermined);
   EXPECT_EQ(a.supports, b.supports);
+}
+
+// SupportOptions::first_mover_only, as plans ask: the same safe removals as
+// the whole cascade, and for each unsafe one a single object of its support set.
+TEST(SettledPiles, FirstMoverOnlyFindsTheSameSafeRemovals) {
+  for (const char* name : kPiles) {
+    SCOPED_TRACE(name);
+    const Scene scene = settledPile(name);
+    const std::vector<Contact> contacts = findContacts(scene);
+    SupportOptions options;
+    options.threads = 1;
+    const SupportReport whole = analyzeSupport(scene, contacts, options);
+    options.first_mover_only = true;
+    const SupportReport first = analyzeSupport(scene, contacts, options);
+    EXPECT_EQ(first.equilibrium, whole.equilibrium);
+    EXPECT_EQ(first.undetermined, whole.undetermined);
+    int unsafe = 0;
+    for (size_t i = 0; i < scene.objects.size(); ++i) {
+      if (whole.supports[i].empty()) {
+        EXPECT_TRUE(first.supports[i].empty()) << scene.objects[i].id;
+        continue;
+      }
+      ++unsafe;
+      ASSERT_EQ(first.supports[i].size(), 1u) << scene.objects[i].id;
+      EXPECT_TRUE(std::binary_search(whole.supports[i].begin(), whole.supports[i].end(), first.supports[i][0]));
+    }
+    EXPECT_GT(unsafe, 3);
+    EXPECT_LT(first.lps.plain + first.lps.regional + first.lps.residual,
+              whole.lps.plain + whole.lps.regional + whole.lps.residual);
+  }
 }
 
 // Two solvers of a pile with side friction: the default (certificates) and the

@@ -15,9 +15,11 @@
 #include <fstream>
 #include <map>
 #include <numbers>
+#include <optional>
 #include <set>
 #include <string>
 #include <tuple>
+#include <utility>
 #include <vector>
 
 namespace unpile {
@@ -616,6 +618,14 @@ TEST(Support, FallingAfterRemovalHonoursHeldObjects) {
   EXPECT_TRUE(fallingAfterRemoval(solver, doc.scene, {w1}, {w2}).empty());
   EXPECT_EQ(fallingAfterRemoval(solver, doc.scene, {plank}), (std::vector<int>{w1, w2}));
   EXPECT_TRUE(fallingAfterRemoval(solver, doc.scene, {w1, w2}, {plank}).empty());
+  // The same cascade stopped at its first mover: one of those that fall, or none.
+  for (const auto& [removed, held] : std::vector<std::pair<std::vector<int>, std::vector<int>>>{
+           {{w1}, {}}, {{w1}, {plank}}, {{w1}, {w2}}, {{plank}, {}}, {{w1, w2}, {plank}}}) {
+    const std::vector<int> falling = fallingAfterRemoval(solver, doc.scene, removed, held);
+    const std::optional<int> first = firstToMove(solver, doc.scene, removed, held);
+    EXPECT_EQ(first.has_value(), !falling.empty());
+    if (first) EXPECT_NE(std::find(falling.begin(), falling.end(), *first), falling.end());
+  }
 }
 
 TEST(Support, DoubleLeverCosts) {

@@ -5,6 +5,7 @@
 
 #include <functional>
 #include <numbers>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -50,6 +51,11 @@ struct SupportOptions {
   // gets its whole analysis, from the solution that showed it stands).
   enum class WhenUnstable { kEverything, kUnstableObjects, kNothing };
   WhenUnstable when_unstable = WhenUnstable::kEverything;
+  // For callers that only ask which removals are safe (plans): each removal's
+  // cascade stops at the first object shown to move, and `supports` lists that
+  // one alone. Safe removals are found exactly as in the whole cascade; an
+  // unsafe one costs 1, not the number of objects that move.
+  bool first_mover_only = false;
   int threads = 0;  // removals analysed in parallel; 0: all hardware threads
   // Called after each analysed removal, from any thread, serialised.
   std::function<void(int done, int total)> progress;
@@ -92,5 +98,10 @@ SupportReport analyzeSupport(const Scene& scene, const std::vector<Contact>& con
 // `held` objects kept in place (a second arm); `removed` themselves excluded.
 std::vector<int> fallingAfterRemoval(const EquilibriumSolver& solver, const Scene& scene,
                                      const std::vector<int>& removed, const std::vector<int>& held = {});
+
+// The first object shown to move once `removed` are gone (held as above), if
+// any: the same cascade, stopped there. Nothing iff fallingAfterRemoval is empty.
+std::optional<int> firstToMove(const EquilibriumSolver& solver, const Scene& scene, const std::vector<int>& removed,
+                               const std::vector<int>& held = {});
 
 }  // namespace unpile
