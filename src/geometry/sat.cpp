@@ -373,7 +373,10 @@ class GeneralSat {
   // The facet of B - A spanned by edge a of A and edge b of B, whose arcs cross.
   bool offerEdgeFacet(int a, int b, const Arc& arc) {
     Vec3 l = A_.edgeArcs()[a].axis.cross(arc.axis);
-    if (l.dot(arc.m1 + arc.m2) < 0.0) l = -l;  // onto b's arc
+    // Onto b's arc: towards its midpoint, along m1 + m2 for a short arc and
+    // along axis x (m1 - m2) for one of nearly half a turn (a sliver's), where
+    // m1 + m2 is rounding noise; both point there whatever the arc's length.
+    if (l.dot(arc.m1 + arc.m2 + arc.axis.cross(arc.m1 - arc.m2)) < 0.0) l = -l;
     const double length = l.norm();
     if (length < kParallelEdgeSine) return true;  // parallel edges: covered by the face normals
     // The exit from a point of each edge: exact when u lies on both arcs, a lower bound anyway.

@@ -342,20 +342,29 @@ TEST(SatReference, Random36GonPairsAgreeWithBulletEpa) {
 // overlapping or apart (the least facet exit either way).
 TEST(SatReference, SliversAgreeWithTheMinkowskiHullInBothOrders) {
   test::Random random(20261225);
+  // In its own frame a sliver lies in the plane z = 0, its fourth vertex a hair above.
+  auto makeSliver = [&](double size) {
+    auto inPlane = [&](double radius) { return Vec3(random.uniform(-radius, radius), random.uniform(-radius, radius), 0); };
+    Vec3List corners{inPlane(size), inPlane(size), inPlane(size)};
+    corners.push_back((corners[0] + corners[1] + corners[2]) / 3.0 + inPlane(0.2 * size) +
+                      std::pow(10.0, random.uniform(-10.0, -3.0)) * Vec3::UnitZ());
+    return ConvexPolyhedron::hull(corners);
+  };
   int overlapping = 0;
-  for (int trial = 0; trial < 2000; ++trial) {
-    const double size = random.uniform(2.0, 10.0), thickness = std::pow(10.0, random.uniform(-10.0, -3.0));
-    Vec3List corners{random.inBall(size), random.inBall(size), random.inBall(size)};
-    const Vec3 normal = (corners[1] - corners[0]).cross(corners[2] - corners[0]).normalized();
-    const Vec3 shift = random.inBall(0.3 * size);  // within the plane
-    corners.push_back((corners[0] + corners[1] + corners[2]) / 3.0 + shift - shift.dot(normal) * normal +
-                      thickness * normal);
-    const ConvexPolyhedron sliver = ConvexPolyhedron::hull(corners);
+  for (int trial = 0; trial < 4000; ++trial) {
+    const double size = random.uniform(2.0, 10.0);
+    const ConvexPolyhedron sliver = makeSliver(size);
     Vec3List cloud;
     for (int k = 0; k < 5; ++k) cloud.push_back(random.inBall(size));
-    const ConvexPolyhedron other = ConvexPolyhedron::hull(cloud);
+    // Half the pairs are two slivers; half of those lie in parallel planes a
+    // little apart (both Gauss maps then have half-turn arcs about one axis).
+    const bool two = trial % 2 == 1, parallel = trial % 4 == 1;
+    const ConvexPolyhedron other = two ? makeSliver(size) : ConvexPolyhedron::hull(cloud);
     const Isometry3 X_WA = pose(random.inBall(size), random.rotation());
-    const Isometry3 X_WB = pose(random.inBall(size), random.rotation());
+    const Isometry3 X_WB =
+        parallel ? pose(X_WA * Vec3(random.uniform(-size, size), random.uniform(-size, size), random.uniform(-0.1, 0.1)),
+                        X_WA.linear())
+                 : pose(random.inBall(size), random.rotation());
     const double ab = penetration(sliver, X_WA, other, X_WB, SatMode::kAllAxes).depth;
     const double ba = penetration(other, X_WB, sliver, X_WA, SatMode::kAllAxes).depth;
     const double exact = minkowskiDepth(worldVertices(sliver, X_WA), worldVertices(other, X_WB));
@@ -364,7 +373,7 @@ TEST(SatReference, SliversAgreeWithTheMinkowskiHullInBothOrders) {
     overlapping += exact > 0.0 ? 1 : 0;
   }
   EXPECT_GT(overlapping, 200);
-  EXPECT_LT(overlapping, 1800);
+  EXPECT_LT(overlapping, 3800);
 }
 
 }  // namespace
