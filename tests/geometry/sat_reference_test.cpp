@@ -336,10 +336,11 @@ TEST(SatReference, Random36GonPairsAgreeWithBulletEpa) {
 
 // Slivers: a triangle of 2-10 m with a fourth vertex a hair (1e-10 to 1e-3 m)
 // off its plane, so two faces lie back to back and their edges' Gauss-map arcs
-// span half a turn. fuzz_sat found such a pair whose depth depended on the
-// order of (A, B): the arcs' secant was NaN, which let a bound drop the
-// deciding edge pair. Both orders must give the Minkowski hull's answer,
-// overlapping or apart (the least facet exit either way).
+// span half a turn. fuzz_sat found two such pairs whose depth depended on the
+// order of (A, B): a NaN secant let a bound drop the deciding edge pair, and
+// a half-turn arc's midpoint taken as m1 + m2 (rounding noise) turned the
+// candidate axis off the arc. Both orders must give the Minkowski hull's
+// answer, overlapping or apart (the least facet exit either way).
 TEST(SatReference, SliversAgreeWithTheMinkowskiHullInBothOrders) {
   test::Random random(20261225);
   // In its own frame a sliver lies in the plane z = 0, its fourth vertex a hair above.
