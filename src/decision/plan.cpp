@@ -149,11 +149,12 @@ Plan planByIndex(const Scene& scene, const AnalysisOptions& options) {
       step.object = *next;
     } else {
       // Which removals are safe is all a step needs; the costs of the unsafe
-      // ones only when none is.
+      // ones only when none is (for the second arm's choice). A pile that
+      // cannot stand stops the plan with what this pass already found.
       AnalysisOptions safety = options;
       safety.support.first_mover_only = true;
       SceneAnalysis analysis = analyzeScene(rest, safety);
-      if (analysis.decision.safest.empty() || !analysis.support.supports[analysis.decision.safest.front()].empty())
+      if (!analysis.decision.safest.empty() && !analysis.support.supports[analysis.decision.safest.front()].empty())
         analysis = analyzeScene(rest, options);
       const Decision& decision = analysis.decision;
       statics.side_friction = analysis.support.side_friction;
