@@ -66,6 +66,35 @@ bool samePointSets(const std::vector<Contact>& x, const std::vector<Contact>& y)
   });
 }
 
+constexpr int kRelaxationHops = 3;  // beyond, the regions are no longer small
+
+// Whether the objects that could not stand in a weaker model, with the movable
+// objects within a few contact hops, still cannot stand with every other body
+// held: a relaxation of the pile's LP, so "cannot" holds for the pile, shown by
+// small LPs instead of a whole-pile one that must prove infeasibility.
+bool cannotStandAround(const Scene& scene, const std::vector<Contact>& contacts, const StaticsOptions& statics,
+                       const std::vector<int>& unstable, LpCounts& lps) {
+  const EquilibriumSolver solver(scene, contacts, statics);
+  const std::vector<char> nothing(scene.objects.size(), 0);
+  std::vector<char> in_region(scene.objects.size(), 0);
+  for (int u : unstable) in_region[u] = 1;
+  bool cannot = false;
+  for (int hop = 0; hop < kRelaxationHops && !cannot && !unstable.empty(); ++hop) {
+    std::vector<char> next = in_region;
+    for (const Contact& c : contacts) {
+      if (in_region[c.a] && !scene.objects[c.b].is_static) next[c.b] = 1;
+      if (in_region[c.b] && !scene.objects[c.a].is_static) next[c.a] = 1;
+    }
+    in_region = std::move(next);
+    std::vector<int> region;
+    for (int i = 0; i < static_cast<int>(in_region.size()); ++i)
+      if (in_region[i]) region.push_back(i);
+    cannot = !solver.canStand(region, nothing);
+  }
+  lps += solver.lpCounts();
+  return cannot;
+}
+
 // The automatic model's step after side friction (SupportOptions::contact_band):
 // the pile cannot stand even with side friction, so the contacts of every pair
 // with an object that cannot stand are found again within the band: pairs that
@@ -81,7 +110,9 @@ bool tryContactBand(const Scene& scene, const AnalysisOptions& options, SceneAna
   std::vector<Contact> found = findContactsOf(scene, failing, band);
   if (samePointSets(found, before)) return false;  // the LP that could not stand, again
   contacts.insert(contacts.end(), std::make_move_iterator(found.begin()), std::make_move_iterator(found.end()));
-  SupportReport banded = analyzeSupport(scene, contacts, laterStep(options.support));
+  const SupportOptions side = laterStep(options.support);
+  if (cannotStandAround(scene, contacts, side.statics, a.support.unstable, a.support.lps)) return false;
+  SupportReport banded = analyzeSupport(scene, contacts, side);
   if (!banded.equilibrium) {
     a.support.lps += banded.lps;
     return false;
@@ -99,6 +130,7 @@ bool tryFrictionScale(const Scene& scene, const AnalysisOptions& options, SceneA
   const double max_scale = options.support.max_friction_scale;
   for (int step = 1; scaled.statics.friction_scale < max_scale; ++step) {
     scaled.statics.friction_scale = std::min((10 + step) / 10.0, max_scale);
+    if (cannotStandAround(scene, a.contacts, scaled.statics, a.support.unstable, a.support.lps)) continue;
     SupportReport report = analyzeSupport(scene, a.contacts, scaled);
     if (!report.equilibrium) {
       a.support.lps += report.lps;
