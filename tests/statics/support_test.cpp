@@ -624,7 +624,9 @@ TEST(Support, FallingAfterRemovalHonoursHeldObjects) {
     const std::vector<int> falling = fallingAfterRemoval(solver, doc.scene, removed, held);
     const std::optional<int> first = firstToMove(solver, doc.scene, removed, held);
     EXPECT_EQ(first.has_value(), !falling.empty());
-    if (first) EXPECT_NE(std::find(falling.begin(), falling.end(), *first), falling.end());
+    if (first) {
+      EXPECT_NE(std::find(falling.begin(), falling.end(), *first), falling.end());
+    }
   }
 }
 
