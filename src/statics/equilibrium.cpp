@@ -3,6 +3,7 @@
 #include "core/lp_input.hpp"
 
 #include <ClpSimplex.hpp>
+#include <ClpSolve.hpp>
 #include <CoinPackedMatrix.hpp>
 #if defined(__GLIBC__)
 #include <malloc.h>
@@ -14,6 +15,7 @@
 #include <memory>
 #include <mutex>
 #include <numbers>
+#include <optional>
 #include <unordered_map>
 
 namespace unpile {
@@ -75,6 +77,7 @@ struct EquilibriumSolver::Lp {
   std::vector<double> rhs;  // per balance row: minus the constant wrench on the body (usually 0)
   int row_count = 0;
   int first_residual = -1;
+  int barrier_rows = 0;  // StaticsOptions::barrier_rows
   std::vector<int> free;
   std::vector<int> first_column;  // per contact of the scene: its first force column, -1 when not in the LP
 
@@ -105,15 +108,54 @@ struct EquilibriumSolver::Lp {
     }
     return bodies;
   }
+  // +/- slack on every balance row, cost 1 per N or N m.
+  void addResiduals() {
+    first_residual = static_cast<int>(col_lo.size());
+    for (int r = 0; r < row_count; ++r)
+      for (double sign : {1.0, -1.0}) add(r, addColumn(0.0, COIN_DBL_MAX, 1.0), sign);
+  }
   // Returns the CLP status (0 optimal, 1 infeasible) and fills `solution`.
+  // Large LPs go to the barrier first, small ones to the dual simplex, and each
+  // to the other when it gives up (numerical trouble).
   int solve(std::vector<double>* solution) const {
     if (!lpNumbersUsable({&values, &col_lo, &col_hi, &objective, &rhs})) return kUnusableInput;
+    const bool large = row_count >= barrier_rows;
+    if (large)
+      if (const std::optional<int> status = solveByBarrier(solution)) return *status;
     ClpSimplex lp = freshModel();
     load(lp);
     lp.dual();
+    if (lp.status() != 0 && lp.status() != 1 && !large)
+      if (const std::optional<int> status = solveByBarrier(solution)) return *status;
     if (solution && lp.status() == 0)
       solution->assign(lp.primalColumnSolution(), lp.primalColumnSolution() + lp.numberColumns());
     return lp.status();
+  }
+  // CLP's barrier, without crossover: a few dozen iterations where the dual
+  // simplex takes about two pivots per row. A feasibility LP is solved as its
+  // least-residual LP and stands when no body needs a residual; a least-residual
+  // LP ends at an interior optimum (StaticsOptions::barrier_rows). Nothing when
+  // the barrier does not end optimal.
+  std::optional<int> solveByBarrier(std::vector<double>* solution) const {
+    const bool feasibility = first_residual < 0;
+    Lp relaxed;
+    if (feasibility) {
+      relaxed = *this;
+      relaxed.addResiduals();
+    }
+    const Lp& solved = feasibility ? relaxed : *this;
+    ClpSimplex lp = freshModel();
+    solved.load(lp);
+    ClpSolve barrier;
+    barrier.setSolveType(ClpSolve::useBarrierNoCross);
+    barrier.setPresolveType(ClpSolve::presolveOff);
+    barrier.setSpecialOption(2, 1);  // no SIGINT handler: it would be process-wide state shared by threads
+    lp.initialSolve(barrier);
+    if (lp.status() != 0) return std::nullopt;
+    const double* x = lp.primalColumnSolution();
+    if (feasibility && !solved.failing(std::vector<double>(x, x + lp.numberColumns())).empty()) return 1;
+    if (solution) solution->assign(x, x + col_lo.size());
+    return 0;
   }
 };
 
@@ -174,6 +216,7 @@ EquilibriumSolver::Lp EquilibriumSolver::build(const std::vector<int>& free, con
                                                bool with_residuals, const std::vector<char>* boundary_fixed) const {
   Lp lp;
   lp.free = free;
+  lp.barrier_rows = options_.barrier_rows;
   std::vector<int> row_of(scene_.objects.size(), -1);  // first of the body's 6 balance rows
   for (size_t i = 0; i < free.size(); ++i) row_of[free[i]] = static_cast<int>(6 * i);
   lp.row_count = static_cast<int>(6 * free.size());
@@ -221,11 +264,7 @@ EquilibriumSolver::Lp EquilibriumSolver::build(const std::vector<int>& free, con
       }
     }
   }
-  if (with_residuals) {  // +/- slack on every balance row, cost 1 per N or N m
-    lp.first_residual = static_cast<int>(lp.col_lo.size());
-    for (int r = 0; r < lp.row_count; ++r)
-      for (double sign : {1.0, -1.0}) lp.add(r, lp.addColumn(0.0, COIN_DBL_MAX, 1.0), sign);
-  }
+  if (with_residuals) lp.addResiduals();
   return lp;
 }
 

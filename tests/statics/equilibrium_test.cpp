@@ -289,6 +289,39 @@ TEST(Equilibrium, LeastResidualFailuresOfTheStaircaseIncludeB) {
   EXPECT_TRUE(stack_solver.leastResidualFailures({1, 2, 3}, std::vector<char>(4, 0)).empty());
 }
 
+// StaticsOptions::barrier_rows = 0 sends every LP to the barrier, as its
+// least-residual LP: the hand-derived verdicts above hold there too.
+TEST(Equilibrium, TheBarrierGivesTheSameVerdicts) {
+  StaticsOptions barrier;
+  barrier.barrier_rows = 0;
+  const SceneDocument box = parseScene(json{{"objects", {floorJson(), boxJson("box", {0.4, 0.4, 0.2}, {0, 0, 0.1})}}}, "t");
+  EXPECT_TRUE(canStand(box, {"box"}, barrier));
+  EXPECT_FALSE(canStand(box, {"box"}, barrier, {"floor"}));
+  const SceneDocument stairs = readScene(test::analysisDataPath("staircase.json"));
+  for (const char* x : {"A", "B", "C"}) EXPECT_TRUE(canStand(stairs, {x}, barrier)) << x;
+  EXPECT_FALSE(canStand(stairs, {"A", "B", "C"}, barrier));
+  EXPECT_TRUE(canStand(stairs, {"A", "B"}, barrier, {"C"}));
+  json lever = test::readAnalysisJson("lever.json");
+  for (const auto& [mass, stands] : std::vector<std::pair<json, bool>>{{json(3.1), true}, {json(2.9), false}}) {
+    entry(lever, "weight")["mass"] = mass;
+    EXPECT_EQ(canStand(parseScene(lever, "t"), {"plank", "weight"}, barrier), stands) << mass.dump();
+  }
+}
+
+// Two 0.4 m cubes, A centred on B, nothing under B. Every least-residual
+// solution lifts (m_A + m_B) g in all, as residual on B alone (A resting on it)
+// or split between A and B: the optimum is not unique. The barrier's interior
+// optimum blames both, the bodies that need a residual in some such solution.
+TEST(Equilibrium, TheBarrierBlamesEveryBodyThatMayNeedAResidual) {
+  const SceneDocument doc = parseScene(
+      json{{"objects", {boxJson("B", {0.4, 0.4, 0.4}, {0, 0, 0.2}), boxJson("A", {0.4, 0.4, 0.4}, {0, 0, 0.6})}}}, "t");
+  const std::vector<Contact> contacts = findContacts(doc.scene);
+  StaticsOptions barrier;
+  barrier.barrier_rows = 0;
+  const EquilibriumSolver solver(doc.scene, contacts, barrier);
+  EXPECT_EQ(solver.leastResidualFailures({0, 1}, std::vector<char>(2, 0)), (std::vector<int>{0, 1}));
+}
+
 // Contacts of each object are indexed both ways.
 TEST(Equilibrium, ContactsOfListsBothEnds) {
   const SceneDocument doc = readScene(test::analysisDataPath("stack3.json"));

@@ -11,6 +11,7 @@
 #include "../common/test_scenes.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -137,6 +138,44 @@ TEST(SettledPiles, EachRemovalVerdictMatchesTheWholeLp) {
       falls += !stands;
     }
     EXPECT_GT(falls, 0) << "some removal should make the rest fail";
+  }
+}
+
+// The barrier (StaticsOptions::barrier_rows = 0: every LP) and the dual simplex
+// (none) give the same verdict for the rest of the pile without each object,
+// and for each of its neighbours alone, the others held: LPs of every size.
+TEST(SettledPiles, TheBarrierGivesTheDualSimplexVerdicts) {
+  for (const char* name : kPiles) {
+    SCOPED_TRACE(name);
+    const Scene scene = settledPile(name);
+    const std::vector<Contact> contacts = findContacts(scene);
+    StaticsOptions barrier_options, dual_options;
+    barrier_options.side_friction = dual_options.side_friction = true;
+    barrier_options.regional_certificates = dual_options.regional_certificates = false;
+    barrier_options.barrier_rows = 0;
+    dual_options.barrier_rows = std::numeric_limits<int>::max();
+    const EquilibriumSolver barrier(scene, contacts, barrier_options), dual(scene, contacts, dual_options);
+    const int n = static_cast<int>(scene.objects.size());
+    const std::vector<int> movable = scene.movableObjects();
+    int falls = 0;
+    for (int z : movable) {
+      std::vector<int> rest;
+      for (int i : movable)
+        if (i != z) rest.push_back(i);
+      std::vector<char> removed(n, 0);
+      removed[z] = 1;
+      const bool stands = dual.canStand(rest, removed);
+      EXPECT_EQ(barrier.canStand(rest, removed), stands) << "without " << scene.objects[z].id;
+      falls += !stands;
+      for (int k : dual.contactsOf()[z]) {
+        const int x = contacts[k].a == z ? contacts[k].b : contacts[k].a;
+        if (scene.objects[x].is_static) continue;
+        EXPECT_EQ(barrier.canStand({x}, removed), dual.canStand({x}, removed))
+            << scene.objects[x].id << " without " << scene.objects[z].id;
+      }
+    }
+    EXPECT_GT(falls, 0) << "some removal should make the rest fail";
+    EXPECT_EQ(barrier.lpCounts().failed + dual.lpCounts().failed, 0);
   }
 }
 

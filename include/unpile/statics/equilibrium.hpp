@@ -43,6 +43,14 @@ struct StaticsOptions {
   // and the LP stays small. Both agree with the oracle alike (docs/evaluation.md).
   enum class FailureScope { kComponent, kNearest };
   FailureScope failure_scope = FailureScope::kNearest;
+  // LPs of at least this many rows (6 per free body) go to CLP's barrier first,
+  // smaller ones to its dual simplex, whose pivots grow with the rows: from about
+  // 40 cartons on the barrier is the faster (docs/benchmarks.md). Each takes
+  // over when the other gives up. A feasibility verdict is the same either way;
+  // the barrier's least-residual solution is an interior one, in which a body
+  // needs a residual when it does in some least-residual solution, where a
+  // vertex may show fewer (the optimum need not be unique).
+  int barrier_rows = 240;
 };
 
 // ACT(actor, reactor), Proposition 5.1: across a plane that is not vertical, the
