@@ -74,12 +74,13 @@ constexpr int kRelaxationHops = 3;  // beyond, the regions are no longer small
 // small LPs instead of a whole-pile one that must prove infeasibility.
 bool cannotStandAround(const Scene& scene, const std::vector<Contact>& contacts, const StaticsOptions& statics,
                        const std::vector<int>& unstable, LpCounts& lps) {
+  if (unstable.empty()) return false;
   const EquilibriumSolver solver(scene, contacts, statics);
   const std::vector<char> nothing(scene.objects.size(), 0);
   std::vector<char> in_region(scene.objects.size(), 0);
   for (int u : unstable) in_region[u] = 1;
   bool cannot = false;
-  for (int hop = 0; hop < kRelaxationHops && !cannot && !unstable.empty(); ++hop) {
+  for (int hop = 0; hop < kRelaxationHops && !cannot; ++hop) {
     std::vector<char> next = in_region;
     for (const Contact& c : contacts) {
       if (in_region[c.a] && !scene.objects[c.b].is_static) next[c.b] = 1;

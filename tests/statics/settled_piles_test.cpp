@@ -72,6 +72,19 @@ TEST(SettledPiles, FirstMoverOnlyFindsTheSameSafeRemovals) {
   }
 }
 
+// A single removal: the pile's movable objects but z, free, and z gone.
+struct Removal {
+  std::vector<int> rest;
+  std::vector<char> removed;
+};
+Removal removalOf(const Scene& scene, int z) {
+  Removal r{{}, std::vector<char>(scene.objects.size(), 0)};
+  for (int i : scene.movableObjects())
+    if (i != z) r.rest.push_back(i);
+  r.removed[z] = 1;
+  return r;
+}
+
 // Two solvers of a pile with side friction: the default (certificates) and the
 // plain one (every query one LP), whose verdicts the default must give.
 struct SolverPair {
@@ -121,20 +134,13 @@ TEST(SettledPiles, EachRemovalVerdictMatchesTheWholeLp) {
     const SolverPair solvers(scene);
     EquilibriumSolver& regional = *solvers.regional;
     const EquilibriumSolver& plain = *solvers.plain;
-    const int n = static_cast<int>(scene.objects.size());
-    std::vector<int> movable;
-    for (int i = 0; i < n; ++i)
-      if (!scene.objects[i].is_static) movable.push_back(i);
-    if (!regional.setReference(movable, std::vector<char>(n, 0))) continue;  // a pile that does not stand
+    const std::vector<int> movable = scene.movableObjects();
+    if (!regional.setReference(movable, std::vector<char>(scene.objects.size(), 0))) continue;  // it does not stand
     int falls = 0;
     for (int z : movable) {
-      std::vector<int> rest;
-      for (int i : movable)
-        if (i != z) rest.push_back(i);
-      std::vector<char> removed(n, 0);
-      removed[z] = 1;
-      const bool stands = plain.canStand(rest, removed);
-      EXPECT_EQ(regional.canStand(rest, removed), stands) << "without " << scene.objects[z].id;
+      const Removal r = removalOf(scene, z);
+      const bool stands = plain.canStand(r.rest, r.removed);
+      EXPECT_EQ(regional.canStand(r.rest, r.removed), stands) << "without " << scene.objects[z].id;
       falls += !stands;
     }
     EXPECT_GT(falls, 0) << "some removal should make the rest fail";
@@ -155,22 +161,16 @@ TEST(SettledPiles, TheBarrierGivesTheDualSimplexVerdicts) {
     barrier_options.barrier_rows = 0;
     dual_options.barrier_rows = std::numeric_limits<int>::max();
     const EquilibriumSolver barrier(scene, contacts, barrier_options), dual(scene, contacts, dual_options);
-    const int n = static_cast<int>(scene.objects.size());
-    const std::vector<int> movable = scene.movableObjects();
     int falls = 0;
-    for (int z : movable) {
-      std::vector<int> rest;
-      for (int i : movable)
-        if (i != z) rest.push_back(i);
-      std::vector<char> removed(n, 0);
-      removed[z] = 1;
-      const bool stands = dual.canStand(rest, removed);
-      EXPECT_EQ(barrier.canStand(rest, removed), stands) << "without " << scene.objects[z].id;
+    for (int z : scene.movableObjects()) {
+      const Removal r = removalOf(scene, z);
+      const bool stands = dual.canStand(r.rest, r.removed);
+      EXPECT_EQ(barrier.canStand(r.rest, r.removed), stands) << "without " << scene.objects[z].id;
       falls += !stands;
       for (int k : dual.contactsOf()[z]) {
         const int x = contacts[k].a == z ? contacts[k].b : contacts[k].a;
         if (scene.objects[x].is_static) continue;
-        EXPECT_EQ(barrier.canStand({x}, removed), dual.canStand({x}, removed))
+        EXPECT_EQ(barrier.canStand({x}, r.removed), dual.canStand({x}, r.removed))
             << scene.objects[x].id << " without " << scene.objects[z].id;
       }
     }
