@@ -146,6 +146,9 @@ void bindAnalysisResult(py::module_& m) {
       .def_property_readonly("undetermined", [](const AnalysisResult& a) {
         return a.analysis.support.undetermined_ids;
       })
+      .def_property_readonly(
+          "marginal", [](const AnalysisResult& a) { return a.analysis.support.marginal_ids; },
+          "the objects held only by the contact band or the friction scale")
       .def_property_readonly("safest", [](const AnalysisResult& a) {
         return a.analysis.decision.safest_ids;
       }, "ids of the determined movable objects of least cost")

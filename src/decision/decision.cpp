@@ -42,9 +42,14 @@ void Decision::rankSafest() {
 namespace {
 
 // The answer of a later step of the automatic model replaces the analysis, with
-// the LPs of the steps before it counted in.
+// the LPs of the steps before it counted in; where the pile stands in it, what
+// could not stand with side friction alone is held only by this step.
 void adopt(SupportReport report, SceneAnalysis& a) {
   report.side_friction_automatic = true;
+  if (report.equilibrium) {
+    report.marginal = a.support.unstable;
+    report.marginal_ids = a.support.unstable_ids;
+  }
   report.lps += a.support.lps;
   a.support = std::move(report);
 }

@@ -32,6 +32,8 @@ std::string standingNotes(const SceneAnalysis& a) {
   if (a.support.friction_scale > 1.0)
     s += format("friction coefficients scaled by %g: the pile cannot stand as given with those stated\n",
                 a.support.friction_scale);
+  if (!a.support.marginal.empty())
+    s += "held only so, barely (a disturbance may move them): " + idList(a.support.marginal_ids) + "\n";
   if (!a.support.equilibrium) {
     s += "pile cannot be at rest as given: " + idList(a.support.unstable_ids) + "\n";
     s += "undetermined (not at rest, or touching what is not): " + idList(a.support.undetermined_ids) + "\n";
@@ -113,6 +115,7 @@ nlohmann::json analysisJson(const SceneDocument& doc, const SceneAnalysis& a) {
           {"friction_scale", a.support.friction_scale},
           {"unstable", a.support.unstable_ids},
           {"undetermined", a.support.undetermined_ids},
+          {"marginal", a.support.marginal_ids},
           {"contacts", contacts},
           {"act", act},
           {"support", support},

@@ -47,6 +47,7 @@ TEST(ContactBand, SettledCartonOnAnEdgeStandsByDefault) {
   EXPECT_TRUE(banded.support.equilibrium);
   EXPECT_EQ(frictionModelName(banded.support), "side_friction_contact_band");
   EXPECT_TRUE(banded.support.undetermined.empty());
+  EXPECT_EQ(banded.support.marginal_ids, std::vector<std::string>{"B48"}) << "held only by the band's contacts";
   // B48 gained contacts farther apart than the contact tolerance, none beyond the band.
   int far = 0;
   for (const Contact& c : banded.contacts)

@@ -46,6 +46,7 @@ TEST(FrictionScale, ABoxThatTheStatedFrictionHoldsNeedsNoScale) {
   EXPECT_TRUE(a.support.equilibrium);
   EXPECT_EQ(frictionModelName(a.support), "thesis");
   EXPECT_EQ(a.support.friction_scale, 1.0);
+  EXPECT_TRUE(a.support.marginal.empty());
 }
 
 // tan(theta) = 0.62: 1.2 mu = 0.6 cannot hold it, 1.3 mu = 0.65 can.
@@ -56,6 +57,8 @@ TEST(FrictionScale, ABoxSeenAtRestOnASteeperRampGetsTheLeastScaleThatHoldsIt) {
   EXPECT_TRUE(a.support.side_friction_automatic);
   EXPECT_DOUBLE_EQ(a.support.friction_scale, 1.3);
   EXPECT_TRUE(a.support.unstable.empty());
+  // Held only by the scale: at rest, but barely.
+  EXPECT_EQ(a.support.marginal_ids, std::vector<std::string>{"box"});
   ASSERT_EQ(a.decision.safest_ids, std::vector<std::string>{"box"});
 
   // Off, or bounded below what it needs: the box cannot stand, and nothing is safe.
@@ -65,6 +68,7 @@ TEST(FrictionScale, ABoxSeenAtRestOnASteeperRampGetsTheLeastScaleThatHoldsIt) {
     EXPECT_EQ(frictionModelName(off.support), "side_friction") << max_scale;
     EXPECT_EQ(off.support.friction_scale, 1.0) << max_scale;
     EXPECT_EQ(off.support.unstable_ids, std::vector<std::string>{"box"}) << max_scale;
+    EXPECT_TRUE(off.support.marginal.empty()) << "it does not rest: unstable, not marginal";
     EXPECT_TRUE(off.decision.safest.empty()) << max_scale;
   }
 }

@@ -33,7 +33,7 @@ def test_analysis_options_mean_what_the_cli_flags_mean(kwargs, flags):
 def test_stack_of_three_by_id():
     # Analytic: in a stack A < B < C on the floor, A supports B and C, B supports C, C is the only safe one.
     analysis = unpile.analyze(unpile.load_scene(ANALYSIS / "stack3.json"))
-    assert analysis.equilibrium and analysis.unstable == []
+    assert analysis.equilibrium and analysis.unstable == [] and analysis.marginal == []
     assert analysis.friction_model == "thesis" and analysis.friction_scale == 1.0
     assert analysis.safest == ["C"]
     costs = {o.id: (o.cost, o.supports, o.safe, o.determined) for o in analysis.objects}

@@ -76,6 +76,13 @@ struct SupportReport {
   // The other answers assume the unstable objects have fallen away.
   std::vector<int> undetermined;
   std::vector<std::string> undetermined_ids;
+  // Objects held only in a later step of the automatic model (the contact band
+  // or a friction scale): they could not stand with side friction, the stated
+  // coefficients and the contacts as found. They rest, but barely, and a
+  // disturbance may move them (docs/evaluation.md: in a 100-carton pile two such
+  // cartons move after almost every removal in simulation).
+  std::vector<int> marginal;
+  std::vector<std::string> marginal_ids;
   bool side_friction = false;            // the model that answered allowed friction across vertical contacts
   bool side_friction_automatic = false;  // ... because the pile could not stand without it
   bool contact_band = false;             // ... and only with its contacts found within SupportOptions::contact_band
