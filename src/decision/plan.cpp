@@ -28,6 +28,12 @@ int highest(const Scene& scene, const std::vector<int>& candidates) {
   });
 }
 
+// Whether some removal moves nothing: the safest objects cost 0.
+bool someRemovalIsSafe(const SceneAnalysis& analysis) {
+  const std::vector<int>& safest = analysis.decision.safest;
+  return !safest.empty() && analysis.support.supports[safest.front()].empty();
+}
+
 std::string idList(const Scene& scene, const std::vector<int>& objects) {
   std::string s;
   for (int i : objects) s += (s.empty() ? "" : " ") + scene.objects[i].id;
@@ -154,8 +160,7 @@ Plan planByIndex(const Scene& scene, const AnalysisOptions& options) {
       AnalysisOptions safety = options;
       safety.support.first_mover_only = true;
       SceneAnalysis analysis = analyzeScene(rest, safety);
-      if (!analysis.decision.safest.empty() && !analysis.support.supports[analysis.decision.safest.front()].empty())
-        analysis = analyzeScene(rest, options);
+      if (!analysis.decision.safest.empty() && !someRemovalIsSafe(analysis)) analysis = analyzeScene(rest, options);
       const Decision& decision = analysis.decision;
       statics.side_friction = analysis.support.side_friction;
       statics.friction_scale = analysis.support.friction_scale;
@@ -166,7 +171,7 @@ Plan planByIndex(const Scene& scene, const AnalysisOptions& options) {
                     " cannot); no removal can be shown safe, the plan stops here";
         return plan;
       }
-      if (analysis.support.supports[decision.safest.front()].empty()) {
+      if (someRemovalIsSafe(analysis)) {
         step.object = original[highest(rest, decision.safest)];
         // The quick re-check uses the pile's own contacts: not where the band answered.
         if (analysis.support.equilibrium && !analysis.support.contact_band) {

@@ -138,12 +138,9 @@ struct EquilibriumSolver::Lp {
   // the barrier does not end optimal.
   std::optional<int> solveByBarrier(std::vector<double>* solution) const {
     const bool feasibility = first_residual < 0;
-    Lp relaxed;
-    if (feasibility) {
-      relaxed = *this;
-      relaxed.addResiduals();
-    }
-    const Lp& solved = feasibility ? relaxed : *this;
+    std::optional<Lp> relaxed;
+    if (feasibility) relaxed.emplace(*this).addResiduals();
+    const Lp& solved = relaxed ? *relaxed : *this;
     ClpSimplex lp = freshModel();
     solved.load(lp);
     ClpSolve barrier;
